@@ -2,6 +2,9 @@
  * The node array as the memory holds it: nodes 0..n-1 left to right (depth
  * first, so the left child is always the next cell), with each skip link drawn
  * as an arc to the node it jumps to, "up, more exactly to the right".
+ * Dual (both traversals in lockstep): under each cell two bars, the box
+ * tested by the skip-link walk (orange) and by the stack walk (blue), solid on
+ * a hit, hollow on a miss; below them a pointer for where each walk is.
  */
 import { el } from '../base/dom';
 import type { BvhViewNode } from './model';
@@ -14,25 +17,37 @@ export class NodeStrip {
   private readonly svg: SVGSVGElement;
   private cells: SVGGElement[] = [];
   private arcs: SVGPathElement[] = [];
+  private bars: { skip: SVGRectElement; stack: SVGRectElement }[] = [];
+  private pointers: { skip: SVGGElement; stack: SVGGElement } | null = null;
+  private readonly header: HTMLElement;
 
   constructor(title: string) {
     this.svg = document.createElementNS(SVG, 'svg');
     this.svg.setAttribute('class', 'strip-svg');
-    this.element = el('section', { class: 'strip-panel' }, el('header', { class: 'panel-title' }, title));
+    this.header = el('header', { class: 'panel-title' }, title);
+    this.element = el('section', { class: 'strip-panel' }, this.header);
     const scroller = el('div', { class: 'strip-scroll' });
     scroller.append(this.svg);
     this.element.append(scroller);
   }
 
-  setNodes(nodes: BvhViewNode[]): void {
+  /** A legend after the title (the dual strip's colours). */
+  setLegend(legend: HTMLElement | null): void {
+    this.header.querySelector('.bvh-strip-legend')?.remove();
+    if (legend) { legend.classList.add('bvh-strip-legend'); this.header.append(legend); }
+  }
+
+  setNodes(nodes: BvhViewNode[], dual = false): void {
     const n = nodes.length;
-    const width = (n + 1) * CELL + 10, height = 96;
+    const width = (n + 1) * CELL + 10, height = dual ? 132 : 96;
     this.svg.setAttribute('viewBox', `0 0 ${width} ${height}`);
     this.svg.setAttribute('width', String(width));
     this.svg.setAttribute('height', String(height));
     this.svg.replaceChildren();
     this.cells = [];
     this.arcs = [];
+    this.bars = [];
+    this.pointers = null;
     const defs = document.createElementNS(SVG, 'defs');
     defs.innerHTML = '<marker id="strip-arrow" viewBox="0 0 8 8" refX="7" refY="4" markerWidth="5" markerHeight="5" orient="auto"><path d="M0,0 L8,4 L0,8 z" fill="#9be37a"/></marker>';
     this.svg.append(defs);
@@ -59,7 +74,58 @@ export class NodeStrip {
       g.setAttribute('class', i === n ? 'strip-cell end' : nodes[i].leaf ? 'strip-cell leaf' : 'strip-cell');
       this.svg.append(g);
       this.cells.push(g);
+      if (dual && i < n) {
+        const bar = (kind: 'skip' | 'stack', by: number) => {
+          const r = document.createElementNS(SVG, 'rect');
+          r.setAttribute('x', '1'); r.setAttribute('y', String(by)); r.setAttribute('width', String(CELL - 6)); r.setAttribute('height', '5'); r.setAttribute('rx', '1');
+          r.setAttribute('class', `bvh-bar ${kind}`);
+          g.append(r);
+          return r;
+        };
+        this.bars.push({ skip: bar('skip', 28), stack: bar('stack', 36) });
+      }
     }
+    if (dual) {
+      // The labels on two rows, so that the walks on neighbouring cells do not print over each other.
+      const pointer = (kind: 'skip' | 'stack', label: string) => {
+        const p = document.createElementNS(SVG, 'g');
+        p.setAttribute('class', `bvh-pointer ${kind}`);
+        const tri = document.createElementNS(SVG, 'path');
+        tri.setAttribute('d', 'M0,0 L6,9 L-6,9 z');
+        const text = document.createElementNS(SVG, 'text');
+        text.setAttribute('y', kind === 'skip' ? '21' : '34');
+        text.textContent = label;
+        p.append(tri, text);
+        this.svg.append(p);
+        return p;
+      };
+      this.pointers = { skip: pointer('skip', 'skip'), stack: pointer('stack', 'stack') };
+    }
+  }
+
+  /** Dual marks: where each walk is, the boxes each has tested, the skip link just followed. */
+  markDual(skip: { current: number; tested: Map<number, boolean> }, stack: { current: number; tested: Map<number, boolean> }, followed: number | null): void {
+    this.cells.forEach((g, i) => {
+      const base = g.getAttribute('class')!.replace(/ (current|visited|bvh-stack-at)/g, '');
+      g.setAttribute('class', `${base}${i === skip.current ? ' current' : ''}${i === stack.current ? ' bvh-stack-at' : ''}`);
+    });
+    const barClass = (kind: string, hit: boolean | undefined) => `bvh-bar ${kind}${hit === undefined ? '' : hit ? ' hit' : ' miss'}`;
+    this.bars.forEach((b, i) => {
+      b.skip.setAttribute('class', barClass('skip', skip.tested.get(i)));
+      b.stack.setAttribute('class', barClass('stack', stack.tested.get(i)));
+    });
+    this.arcs.forEach((a, i) => a.setAttribute('class', i === followed ? 'strip-arc followed' : 'strip-arc'));
+    if (this.pointers) {
+      const same = skip.current >= 0 && skip.current === stack.current;
+      const place = (p: SVGGElement, node: number, dx: number, anchor: string) => {
+        p.style.display = node >= 0 && node < this.cells.length ? '' : 'none';
+        p.setAttribute('transform', `translate(${5 + node * CELL + (CELL - 4) / 2 + dx},${50 + 44})`);
+        p.querySelector('text')!.setAttribute('text-anchor', anchor);
+      };
+      place(this.pointers.skip, skip.current, same ? -5 : 0, 'middle');
+      place(this.pointers.stack, stack.current, same ? 5 : 0, 'middle');
+    }
+    this.scrollTo(skip.current >= 0 ? skip.current : stack.current);
   }
 
   /** Lights the current node, the visited ones and the skip link just followed. */
@@ -69,8 +135,11 @@ export class NodeStrip {
       g.setAttribute('class', `${base}${i === current ? ' current' : visited.has(i) ? ' visited' : ''}`);
     });
     this.arcs.forEach((a, i) => a.setAttribute('class', i === followed ? 'strip-arc followed' : 'strip-arc'));
-    const cell = this.cells[current];
-    if (cell) {
+    this.scrollTo(current);
+  }
+
+  private scrollTo(current: number): void {
+    if (this.cells[current]) {
       const scroller = this.element.querySelector('.strip-scroll') as HTMLElement;
       const x = current * CELL;
       if (x < scroller.scrollLeft || x > scroller.scrollLeft + scroller.clientWidth - CELL) scroller.scrollLeft = Math.max(0, x - scroller.clientWidth / 2);
