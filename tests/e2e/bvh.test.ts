@@ -36,8 +36,118 @@ describe('the BVH page', () => {
     await page.close();
   });
 
-  it('the 3D traversal and the 3D frustum draw their canvases', async () => {
-    for (const part of ['traversal', 'frustum']) {
+  it('side by side (mode=both, the default): one stepper drives both walks, each lights its own code line', async () => {
+    const { page, errors } = await open('#/bvh?part=traversal');
+    await page.waitForSelector('[data-testid="bvh-col-skip"]');
+    expect(await page.locator('[data-testid="bvh-col-stack"]').count()).toBe(1);
+    expect(await page.locator('canvas.view2d').count()).toBe(2);
+    const skipCode = page.locator('[data-testid="bvh-col-skip"] .code-panel');
+    const stackCode = page.locator('[data-testid="bvh-col-stack"] .code-panel');
+    await expect(skipCode.locator('header').innerText()).resolves.toContain('traverseSkip.ts');
+    await expect(stackCode.locator('header').innerText()).resolves.toContain('traverseStack.ts');
+    const skipSignature = await canvasSignature(page, '[data-testid="bvh-col-skip"] canvas.view2d');
+    const stackSignature = await canvasSignature(page, '[data-testid="bvh-col-stack"] canvas.view2d');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForTimeout(100);
+    // Both walks moved: each lights one line of its own source, a `// @step` line.
+    for (const code of [skipCode, stackCode]) {
+      expect(await code.locator('.code-line.current').count()).toBe(1);
+      expect(await code.locator('.code-line.current').innerText()).toMatch(/@step [\w-]+/);
+    }
+    expect(await skipCode.locator('.code-line.current').innerText()).toMatch(/@step box-(hit|miss)/);
+    expect(await stackCode.locator('.code-line.current').innerText()).toMatch(/@step (visit|push|leaf-test)/);
+    expect(await canvasSignature(page, '[data-testid="bvh-col-skip"] canvas.view2d')).not.toBe(skipSignature);
+    expect(await canvasSignature(page, '[data-testid="bvh-col-stack"] canvas.view2d')).not.toBe(stackSignature);
+    // The strip marks where each walk is.
+    expect(await page.locator('.strip-cell.current').count()).toBe(1);
+    expect(await page.locator('.strip-cell.bvh-stack-at').count()).toBe(1);
+    // At some step the stack panel under the stack walk holds entries (the farther children pushed).
+    let stacked = 0;
+    for (let i = 0; i < 40 && stacked === 0; i++) {
+      stacked = await page.locator('[data-testid="bvh-state-stack"] [data-testid="stack"] .stack-item:not(.popped)').count();
+      if (stacked === 0) await page.keyboard.press('ArrowRight');
+    }
+    expect(stacked).toBeGreaterThan(0);
+    expect(await page.getByTestId('bvh-caption-stack').innerText()).toMatch(/push the farther \d+|Pop \d+|test both children/);
+    expect(await page.locator('.tree-node.bvh-on-stack').count()).toBe(stacked);
+    // The drop-down still gives one walk alone, and back.
+    await page.getByTestId('bvh-mode').selectOption('stack');
+    expect(await page.locator('.code-panel').count()).toBe(1);
+    expect(await page.locator('canvas.view2d').count()).toBe(1);
+    await page.getByTestId('bvh-mode').selectOption('both');
+    expect(await page.locator('.code-panel').count()).toBe(2);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('side by side, End shows both walks done with the same hit and their work counted from the events', async () => {
+    const { page, errors } = await open('#/bvh?part=traversal&mode=both');
+    await page.keyboard.press('End');
+    const skipDone = await page.getByTestId('bvh-caption-skip').innerText();
+    const stackDone = await page.getByTestId('bvh-caption-stack').innerText();
+    expect(skipDone).toMatch(/^Done: the closest hit is wall \d+ at t = [\d.]+\.$/);
+    expect(stackDone).toBe(skipDone);
+    const line = await page.getByTestId('step-caption').innerText();
+    const m = line.match(/^Both done, the same hit: wall (\d+) at t = ([\d.]+)\. Skip links: (\d+) nodes? visited, (\d+) box tests?, (\d+) triangle tests?; stack: (\d+) nodes? visited, (\d+) box tests?, (\d+) triangle tests?\.$/);
+    expect(m, line).not.toBeNull();
+    expect(skipDone).toContain(`wall ${m![1]} at t = ${m![2]}`);
+    // The one-line comparison agrees with each walk's state panel.
+    const row = async (kind: string, label: string) => page.locator(`[data-testid="bvh-state-${kind}"] [data-testid="state-panel"] tr`, { hasText: label }).locator('td').innerText();
+    expect([await row('skip', 'nodes visited'), await row('skip', 'boxes tested'), await row('skip', 'triangles tested')]).toEqual([m![3], m![4], m![5]]);
+    expect([await row('stack', 'nodes visited'), await row('stack', 'boxes tested'), await row('stack', 'triangles tested')]).toEqual([m![6], m![7], m![8]]);
+    expect(await row('skip', 'closest hit')).toBe(await row('stack', 'closest hit'));
+    // Lockstep: the timeline is as long as the longer walk; the shorter one rests on its 'done'.
+    const [at, length] = (await page.getByTestId('step-position').innerText()).split('/').map((x) => Number(x.trim()));
+    expect(at).toBe(length);
+    const statuses = await page.locator('.bvh-status').allInnerTexts();
+    expect(statuses.some((x) => x === `event ${length} / ${length}`)).toBe(true);
+    expect(statuses.some((x) => /^done at step \d+$/.test(x)) || statuses.every((x) => x === `event ${length} / ${length}`)).toBe(true);
+    expect(await page.locator('[data-testid="bvh-state-stack"] [data-testid="stack"] .stack-item:not(.popped)').count()).toBe(0);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('side by side, dragging the ray in 2D re-records both walks', async () => {
+    const { page, errors } = await open('#/bvh?part=traversal');
+    await page.keyboard.press('End');
+    const before = [await page.getByTestId('step-caption').innerText(), await page.getByTestId('step-position').innerText()].join(' | ');
+    const stackSignature = await canvasSignature(page, '[data-testid="bvh-col-stack"] canvas.view2d');
+    const selector = '[data-testid="bvh-col-skip"] canvas.view2d';
+    const box = (await page.locator(selector).boundingBox())!;
+    const origin = await page.evaluate((sel) => {
+      const c = document.querySelector(sel) as HTMLCanvasElement;
+      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      const red = (x: number, y: number) => { const i = 4 * (y * c.width + x); return d[i] === 255 && d[i + 1] === 107 && d[i + 2] === 107; };
+      // The origin handle is a filled disc: a 7 x 7 block of red pixels (the ray line is only 2 px wide).
+      const r = Math.round(3 * devicePixelRatio);
+      for (let y = r; y < c.height - r; y++) for (let x = r; x < c.width - r; x++) {
+        let all = true;
+        for (let dy = -r; dy <= r && all; dy++) for (let dx = -r; dx <= r && all; dx++) all = red(x + dx, y + dy);
+        if (all) return [x / devicePixelRatio, y / devicePixelRatio];
+      }
+      return null;
+    }, selector);
+    expect(origin).not.toBeNull();
+    await page.mouse.move(box.x + origin![0] + 3, box.y + origin![1] + 3);
+    await page.mouse.down();
+    await page.mouse.move(box.x + origin![0] + 3, box.y + origin![1] + 140, { steps: 6 });
+    await page.mouse.up();
+    await page.waitForTimeout(150);
+    expect(page.url()).toMatch(/oy=/);
+    // The other picture follows: the stack walk was re-recorded for the new ray too.
+    expect(await canvasSignature(page, '[data-testid="bvh-col-stack"] canvas.view2d')).not.toBe(stackSignature);
+    await page.keyboard.press('End');
+    const after = [await page.getByTestId('step-caption').innerText(), await page.getByTestId('step-position').innerText()].join(' | ');
+    expect(after).not.toBe(before);
+    expect(after).toMatch(/^Both done/);
+    expect(await page.getByTestId('bvh-caption-stack').innerText()).toBe(await page.getByTestId('bvh-caption-skip').innerText());
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('the 3D traversal (both walks, and one alone) and the 3D frustum draw their canvases', async () => {
+    for (const part of ['traversal', 'traversal&mode=stack', 'frustum']) {
       const { page, errors } = await open(`#/bvh?part=${part}&view=3d`);
       await page.waitForTimeout(400);
       expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(2000);

@@ -109,13 +109,13 @@ const plural = (n: number, word: string) => `${n} ${word}${n === 1 ? '' : 's'}`;
 export function workLine(s: TrackState): string {
   return t(
     `${plural(s.entered.size, 'node')} visited, ${plural(s.boxTests, 'box test')}, ${plural(s.triangleTests, 'triangle test')}`,
-    `узлов пройдено: ${s.entered.size}, проверок боксов: ${s.boxTests}, треугольников: ${s.triangleTests}`,
+    `посещено узлов ${s.entered.size}, проверено боксов ${s.boxTests}, треугольников ${s.triangleTests}`,
   );
 }
 
 /** The one line under the lockstep stepper: the work so far, and at the end the comparison and the hits. */
 export function comparisonLine(skip: TrackState, stack: TrackState, is3d: boolean): string {
-  const work = `${t('Skip links', 'Skip-ссылки')}: ${workLine(skip)}; ${t('stack', 'стек')}: ${workLine(stack)}`;
+  const work = `${t('Skip links', 'skip-ссылки')}: ${workLine(skip)}; ${t('stack', 'стек')}: ${workLine(stack)}`;
   if (!skip.done || !stack.done) {
     const note = skip.done ? t(' (skip links done)', ' (skip-ссылки закончили)') : stack.done ? t(' (stack done)', ' (стек закончил)') : '';
     return `${t('So far', 'Пока')} — ${work}${note}.`;

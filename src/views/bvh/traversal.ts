@@ -149,7 +149,7 @@ class BvhTraversalWidget implements Widget {
     this.strip.setLegend(this.dual ? el('span', {},
       el('span', { class: 'bvh-key skip' }, t('▲ skip-link walk', '▲ обход по skip-ссылкам')),
       el('span', { class: 'bvh-key stack' }, t('▲ stack walk', '▲ обход со стеком')),
-      el('span', { class: 'bvh-key-note' }, t('bars: boxes each walk tested (solid hit, hollow miss)', 'полоски: боксы, проверенные каждым обходом (сплошная — задет, контур — мимо)'))) : null);
+      el('span', { class: 'bvh-key-note' }, t('bars: boxes tested (solid: hit, hollow: miss)', 'полоски: проверенные боксы (сплошная — задет, контур — мимо)'))) : null);
     if (this.nodes.length) this.setStructure();
     this.body.replaceChildren(...(this.dual ? this.dualLayout() : this.singleLayout()));
   }
@@ -161,7 +161,7 @@ class BvhTraversalWidget implements Widget {
     let view: Canvas2D | null = null;
     if (!this.is3d) {
       view = new Canvas2D({
-        world: this.nodes.length ? this.world() : { minX: -0.1, minY: -0.05, maxX: 1.05, maxY: 1.05 }, yUp: true, height: this.dual ? 300 : 440,
+        world: this.nodes.length ? this.world() : { minX: -0.1, minY: -0.05, maxX: 1.05, maxY: 1.05 }, yUp: true, height: this.dual ? 290 : 440,
         label: kind === 'stack' ? t('Walls, nested boxes and the ray: the stack walk', 'Стены, вложенные боксы и луч: обход со стеком') : t('Walls, nested boxes and the ray: the skip-link walk', 'Стены, вложенные боксы и луч: обход по skip-ссылкам'),
       });
       const v = view;
@@ -195,7 +195,7 @@ class BvhTraversalWidget implements Widget {
         track.status),
       el('div', { class: this.is3d ? 'bvh-col-body code-only' : 'bvh-col-body' }, track.view?.element ?? null, track.code.element),
       track.caption);
-    const bottom = (track: Track) => el('div', { class: `bvh-col-bottom bvh-col-${track.kind}` }, track.state.element, track.stack?.element ?? null);
+    const bottom = (track: Track) => el('div', { class: `bvh-col-bottom bvh-col-${track.kind}`, 'data-testid': `bvh-state-${track.kind}` }, track.state.element, track.stack?.element ?? null);
     return [
       ...(this.is3d ? [this.view3d!.element] : []),
       el('div', { class: 'bvh-duo' }, ...this.tracks.map(column)),
@@ -400,7 +400,17 @@ class BvhTraversalWidget implements Widget {
     this.dynamic.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints([o, o.clone().addScaledVector(d, nearest ?? far / len)]), new THREE.LineBasicMaterial({ color: 0xff6b6b })));
     states.forEach((s, i) => {
       const kind = this.tracks[i].kind;
-      if (s.current >= 0) this.dynamic.add(boxEdges(this.nodes[s.current].box, this.dual ? COLOR[kind].hex : 0xffffff));
+      if (s.current >= 0) {
+        const box = this.nodes[s.current].box;
+        this.dynamic.add(boxEdges(box, this.dual ? COLOR[kind].hex : 0xffffff));
+        if (this.dual) {
+          // A translucent fill: the walks' colours are also two of the depth colours, so the edges alone do not stand out.
+          const size = [0, 1, 2].map((k) => Math.max(box.max[k] - box.min[k], 1e-6)) as [number, number, number];
+          const fill = new THREE.Mesh(new THREE.BoxGeometry(...size), new THREE.MeshBasicMaterial({ color: COLOR[kind].hex, transparent: true, opacity: 0.28, depthWrite: false }));
+          fill.position.set(...([0, 1, 2].map((k) => (box.min[k] + box.max[k]) / 2) as [number, number, number]));
+          this.dynamic.add(fill);
+        }
+      }
       if (s.best) {
         const dot = new THREE.Mesh(new THREE.SphereGeometry(far / (this.dual && kind === 'stack' ? 220 : 300), 12, 8), new THREE.MeshBasicMaterial({ color: this.dual ? COLOR[kind].hex : 0x9be37a, wireframe: this.dual && kind === 'stack' }));
         dot.position.copy(o.clone().addScaledVector(d, s.best.t));
