@@ -116,6 +116,7 @@ export function workLine(s: TrackState): string {
 /** The one line under the lockstep stepper: the work so far, and at the end the comparison and the hits. */
 export function comparisonLine(skip: TrackState, stack: TrackState, is3d: boolean): string {
   const work = `${t('Skip links', 'skip-ссылки')}: ${workLine(skip)}; ${t('stack', 'стек')}: ${workLine(stack)}`;
+  if (skip.index === 0 && stack.index === 0) return t('Press → to step both walks together: each step is the next event of each.', 'Нажмите →, чтобы шагать обоими обходами вместе: каждый шаг — следующее событие каждого.');
   if (!skip.done || !stack.done) {
     const note = skip.done ? t(' (skip links done)', ' (skip-ссылки закончили)') : stack.done ? t(' (stack done)', ' (стек закончил)') : '';
     return `${t('So far', 'Пока')} — ${work}${note}.`;

@@ -142,7 +142,8 @@ class BvhTraversalWidget implements Widget {
     const old = new Map(this.tracks.map((x) => [x.kind, x.events]));
     this.tracks = kinds.map((kind) => this.track(kind, old.get(kind) ?? []));
     this.lead.textContent = this.is3d
-      ? t('Click the model to shoot a ray from the eye; the depth slider shows the boxes down to that level.', 'Щёлкните по модели, чтобы пустить луч из глаза; ползунок глубины показывает боксы до этого уровня.')
+      ? (this.dual ? t('Both walks in step, the skip-link walk\'s box orange, the stack walk\'s blue. ', 'Оба обхода в ногу: бокс обхода по skip-ссылкам оранжевый, обхода со стеком — синий. ') : '')
+        + t('Click the model to shoot a ray from the eye; the depth slider shows the boxes down to that level.', 'Щёлкните по модели, чтобы пустить луч из глаза; ползунок глубины показывает боксы до этого уровня.')
       : this.dual
         ? t('The same tree, the same ray, both walks in step: each → is one event of each. Drag the red dot (origin) or the ring (direction) in either picture.', 'Одно дерево, один луч, оба обхода в ногу: каждое → — одно событие каждого. Тяните красную точку (начало) или кольцо (направление) на любой картинке.')
         : t('Drag the red dot (origin) or the ring (direction). Switch between the stack and the skip links: the hits are the same.', 'Тяните красную точку (начало) или кольцо (направление). Переключайте стек и skip-ссылки: попадания одни и те же.');
@@ -337,6 +338,7 @@ class BvhTraversalWidget implements Widget {
     const node = (n: number) => this.diagram.element.querySelector(`[data-node="${n}"]`);
     for (const n of stack.stack) node(n)?.classList.add('bvh-on-stack');
     if (stack.current >= 0) node(stack.current)?.classList.add('bvh-stack-at');
+    for (const path of this.diagram.element.querySelectorAll('.tree-links path')) path.classList.toggle('bvh-followed', Number(path.getAttribute('data-from')) === skip.followed);
     this.strip.markDual(skip, stack, skip.followed);
   }
 
