@@ -147,6 +147,7 @@ describe('bad input throws, naming the problem', () => {
     expect(() => new BVH(good, { builder: 'octree' as unknown as BvhBuilder })).toThrow(/options.builder must be/);
     expect(() => new BVH(good, { bins: 1 })).toThrow(/options.bins must be an integer from 2 to 256/);
     expect(() => new BVH(good, { leafSize: 17 })).toThrow(/options.leafSize must be an integer from 1 to 16/);
+    expect(() => new BVH(good, { binAxes: 'diagonal' as never })).toThrow(/options.binAxes must be 'all' or 'longest'/);
     expect(() => new BVH(good, { leafSize: '4' as unknown as number })).toThrow(TypeError);
     expect(() => new BVH(good, { precision: 'float16' as 'float32' })).toThrow(/options.precision/);
     expect(() => new BVH(good, { traversal: 'queue' as 'stack' })).toThrow(/options.traversal/);

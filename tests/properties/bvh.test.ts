@@ -11,6 +11,7 @@ import type { Ray, TriangleMesh } from '../../src/core/types';
 import { BruteForce } from '../../src/core/brute/brute';
 import { BVH } from '../../src/core/bvh/bvh';
 import type { BvhBuilder } from '../../src/core/bvh/build';
+import { BIN_SAMPLE } from '../../src/core/bvh/buildBinned';
 import { traverseStack } from '../../src/core/bvh/traverseStack';
 import { traverseSkip } from '../../src/core/bvh/traverseSkip';
 import { buildSphereTree, traverseSphereTree } from '../../src/core/bvh/sphereTree';
@@ -66,6 +67,33 @@ describe('BVH vs BruteForce', () => {
       }
     }
   }
+
+  it("binned on the longest axis only (binAxes 'longest'): same nearest hit and any-hit", () => {
+    fc.assert(fc.property(scene, fc.array(ray, { minLength: 1, maxLength: 12 }), fc.integer({ min: 1, max: 16 }), (mesh, rays, leafSize) => {
+      const bvh = new BVH(mesh, { builder: 'binned', binAxes: 'longest', leafSize });
+      const brute = new BruteForce(mesh);
+      for (const r of rays) {
+        expect(bvh.intersect(r)).toEqual(brute.intersect(r));
+        expect(bvh.occluded(r)).toBe(brute.occluded(r));
+      }
+    }), { seed: 43, numRuns: 40 });
+  });
+
+  it(`nodes above BIN_SAMPLE primitives bin a sample, and the tree is still exact (${BIN_SAMPLE * 4} triangles)`, () => {
+    const mesh = randomSoup(BIN_SAMPLE * 4, 5, 0.1);
+    const brute = new BruteForce(mesh);
+    const out = { t: 0, triangle: -1, u: 0, v: 0 };
+    for (const binAxes of ['all', 'longest'] as const) {
+      const bvh = new BVH(mesh, { builder: 'binned', binAxes });
+      fc.assert(fc.property(ray, (r) => {
+        const expected = brute.intersect(r);
+        // The caller's Hit object is filled and returned (no allocation a ray).
+        const hit = bvh.intersect(r, out);
+        expect(hit).toEqual(expected);
+        if (hit) expect(hit).toBe(out);
+      }), { seed: 44, numRuns: 200 });
+    }
+  });
 });
 
 describe('traversals agree', () => {

@@ -30,6 +30,8 @@ export interface BvhBuildOptions {
   builder?: BvhBuilder;
   /** Bins an axis for 'binned'. Default 16 (2..256). */
   bins?: number;
+  /** Which axes 'binned' bins: 'all' three, or only the 'longest' of the centroid bounds (Wald 2007). Default 'all'. */
+  binAxes?: 'all' | 'longest';
   /** A range of at most this many primitives becomes a leaf. Default 4 (1..16). */
   leafSize?: number;
   /** Storage of node bounds. Default 'float32' (rounded outward, 32-byte nodes). */
@@ -90,8 +92,12 @@ export function resolveBuildOptions(options: BvhBuildOptions = {}): ResolvedBuil
     throw new RangeError(`options.precision must be 'float32' or 'float64', got ${JSON.stringify(precision)}`);
   }
   const bins = requireInteger('options.bins', options.bins ?? 16, 2, 256);
+  const binAxes = options.binAxes ?? 'all';
+  if (binAxes !== 'all' && binAxes !== 'longest') {
+    throw new RangeError(`options.binAxes must be 'all' or 'longest', got ${JSON.stringify(binAxes)}`);
+  }
   const leafSize = requireInteger('options.leafSize', options.leafSize ?? 4, 1, MAX_LEAF_SIZE);
-  return { builder, bins, leafSize, precision };
+  return { builder, bins, binAxes, leafSize, precision };
 }
 
 /**

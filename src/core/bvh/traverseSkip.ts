@@ -10,8 +10,8 @@
  */
 import type { Hit, Ray } from '../types';
 import type { Tracer } from '../trace';
-import { prepareRay, emptyPreparedRay, slabEntry } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
+import { prepareRay, emptyPreparedRay, boxEntry } from '../geometry/ray';
+import { emptyTriangleHit, intersectTriangleAt } from '../geometry/triangle';
 import { LEAF_FLAG } from './layout';
 import type { BvhMeshData } from './bvh';
 import type { TraversalCounters } from './traverseStack';
@@ -34,18 +34,20 @@ const scratchRay = emptyPreparedRay();
 const scratchHit = emptyTriangleHit();
 
 export function traverseSkip(
-  bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhSkipEvent>, counters?: TraversalCounters,
+  bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhSkipEvent>, counters?: TraversalCounters, out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { nodes, positions, leafIndices } = bvh;
+  const { nodes, leafVertices: v } = bvh;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
+  // The ray in locals for the whole walk (the box test's inputs).
+  const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz, nx = r.nearX, ny = r.nearY, nz = r.nearZ;
   const tMin = r.tMin;
   let tClosest = r.tMax, bestTri = -1, bestU = 0, bestV = 0;
   let visited = 0, tested = 0;
   let node = 0;
   while (node < nodeCount) {
     const f = node * floatStride, wi = node * wordStride + wordOffset;
-    const tEntry = slabEntry(r, b[f], b[f + 1], b[f + 2], b[f + 3], b[f + 4], b[f + 5], tMin, tClosest);
+    const tEntry = boxEntry(b, f, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tClosest);
     visited++;
     if (tEntry === Infinity) {
       trace?.({ step: 'box-miss', node, next: w[wi] }); // @step box-miss
@@ -61,7 +63,7 @@ export function traverseSkip(
     }
     const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
     for (let i = first; i < end; i++) {
-      const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
+      const hit = intersectTriangleAt(r, v, 9 * i, 9 * i + 3, 9 * i + 6, tMin, tClosest, scratchHit);
       tested++;
       trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
       if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {
@@ -75,5 +77,8 @@ export function traverseSkip(
   }
   if (counters) { counters.nodesVisited += visited; counters.trianglesTested += tested; }
   trace?.({ step: 'done', triangle: bestTri, t: bestTri >= 0 ? tClosest : Infinity }); // @step done
-  return bestTri >= 0 ? { t: tClosest, triangle: bestTri, u: bestU, v: bestV } : null;
+  if (bestTri < 0) return null;
+  if (!out) return { t: tClosest, triangle: bestTri, u: bestU, v: bestV };
+  out.t = tClosest; out.triangle = bestTri; out.u = bestU; out.v = bestV;
+  return out;
 }

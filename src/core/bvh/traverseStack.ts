@@ -10,11 +10,15 @@
  *
  * `anyHit` (shadow rays) returns the first hit found, in no particular order.
  * Ties at equal t go to the lower triangle index, as in BruteForce.
+ *
+ * Nothing is allocated per node or per ray: the ray is prepared into one
+ * scratch object, the stack is the BVH's own, and with `out` the hit is
+ * written into the caller's object (a tracer fills millions of pixels).
  */
 import type { Hit, Ray } from '../types';
 import type { Tracer } from '../trace';
-import { prepareRay, emptyPreparedRay, slabEntry } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
+import { prepareRay, emptyPreparedRay, boxEntry } from '../geometry/ray';
+import { emptyTriangleHit, intersectTriangleAt } from '../geometry/triangle';
 import { LEAF_FLAG } from './layout';
 import type { BvhMeshData } from './bvh';
 
@@ -47,19 +51,21 @@ const scratchHit = emptyTriangleHit();
 let stackT = new Float64Array(64);
 
 export function traverseStack(
-  bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhStackEvent>, counters?: TraversalCounters,
+  bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhStackEvent>, counters?: TraversalCounters, out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { nodes, positions, leafIndices, stack } = bvh;
+  const { nodes, leafVertices: v, stack } = bvh;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
   if (stackT.length < stack.length) stackT = new Float64Array(stack.length);
   const tStack = stackT;
+  // The ray in locals for the whole walk (the box test's inputs).
+  const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz, nx = r.nearX, ny = r.nearY, nz = r.nearZ;
   const tMin = r.tMin;
   let tClosest = r.tMax, bestTri = -1, bestU = 0, bestV = 0;
   let visited = 1, tested = 0;
   let sp = 0, node = 0;
   // The root's box first: a ray that misses it is done.
-  const tEntry = nodeCount > 0 ? slabEntry(r, b[0], b[1], b[2], b[3], b[4], b[5], tMin, tClosest) : Infinity;
+  const tEntry = nodeCount > 0 ? boxEntry(b, 0, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tClosest) : Infinity;
   trace?.({ step: 'root', node, hit: tEntry !== Infinity, tEntry }); // @step root
   if (tEntry === Infinity) sp = -1;
   while (sp >= 0) {
@@ -67,10 +73,8 @@ export function traverseStack(
     if ((word & LEAF_FLAG) === 0) {
       // Inner node: test both children, go to the nearer, keep the farther for later.
       const left = node + 1, right = (word & 0x7fffffff) >>> 2;
-      let f = left * floatStride;
-      const tLeft = slabEntry(r, b[f], b[f + 1], b[f + 2], b[f + 3], b[f + 4], b[f + 5], tMin, tClosest);
-      f = right * floatStride;
-      const tRight = slabEntry(r, b[f], b[f + 1], b[f + 2], b[f + 3], b[f + 4], b[f + 5], tMin, tClosest);
+      const tLeft = boxEntry(b, left * floatStride, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tClosest);
+      const tRight = boxEntry(b, right * floatStride, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tClosest);
       visited += 2;
       trace?.({ step: 'visit', node, left, right, tLeft, tRight, stack: Array.from(stack.subarray(0, sp)) }); // @step visit
       if (tLeft !== Infinity && tRight !== Infinity) {
@@ -87,7 +91,7 @@ export function traverseStack(
       // Leaf: test its triangles, keeping the closest (ties to the lower index).
       const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
       for (let i = first; i < end; i++) {
-        const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
+        const hit = intersectTriangleAt(r, v, 9 * i, 9 * i + 3, 9 * i + 6, tMin, tClosest, scratchHit);
         tested++;
         trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
         if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {
@@ -111,5 +115,8 @@ export function traverseStack(
   }
   if (counters) { counters.nodesVisited += nodeCount > 0 ? visited : 0; counters.trianglesTested += tested; }
   trace?.({ step: 'done', triangle: bestTri, t: bestTri >= 0 ? tClosest : Infinity }); // @step done
-  return bestTri >= 0 ? { t: tClosest, triangle: bestTri, u: bestU, v: bestV } : null;
+  if (bestTri < 0) return null;
+  if (!out) return { t: tClosest, triangle: bestTri, u: bestU, v: bestV };
+  out.t = tClosest; out.triangle = bestTri; out.u = bestU; out.v = bestV;
+  return out;
 }

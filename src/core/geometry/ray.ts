@@ -17,10 +17,18 @@ export interface PreparedRay {
   /** Watertight test: the dominant axis kz and the two others, and the shear. */
   kx: number; ky: number; kz: number;
   sx: number; sy: number; sz: number;
+  /** The origin in that axis order: (o[kx], o[ky], o[kz]). */
+  okx: number; oky: number; okz: number;
+  /**
+   * For boxes stored as six numbers (minX, minY, minZ, maxX, maxY, maxZ): the
+   * offset of the plane the ray meets first on each axis (0 or 3, 1 or 4, 2 or 5,
+   * by the sign of 1/d); the other plane is at near + 3 or near - 3.
+   */
+  nearX: number; nearY: number; nearZ: number;
 }
 
 export function emptyPreparedRay(): PreparedRay {
-  return { ox: 0, oy: 0, oz: 0, dx: 0, dy: 0, dz: 1, invDx: Infinity, invDy: Infinity, invDz: 1, tMin: 0, tMax: Infinity, kx: 0, ky: 1, kz: 2, sx: 0, sy: 0, sz: 1 };
+  return { ox: 0, oy: 0, oz: 0, dx: 0, dy: 0, dz: 1, invDx: Infinity, invDy: Infinity, invDz: 1, tMin: 0, tMax: Infinity, kx: 0, ky: 1, kz: 2, sx: 0, sy: 0, sz: 1, okx: 0, oky: 0, okz: 0, nearX: 3, nearY: 4, nearZ: 0 };
 }
 
 /** Validates `ray` and fills `out` (a fresh object if none is given). */
@@ -48,6 +56,12 @@ export function prepareRay(ray: Ray, out: PreparedRay = emptyPreparedRay()): Pre
   out.sx = (kx === 0 ? dx : kx === 1 ? dy : dz) / dkz;
   out.sy = (ky === 0 ? dx : ky === 1 ? dy : dz) / dkz;
   out.sz = 1 / dkz;
+  out.okx = kx === 0 ? ox : kx === 1 ? oy : oz;
+  out.oky = ky === 0 ? ox : ky === 1 ? oy : oz;
+  out.okz = kz === 0 ? ox : kz === 1 ? oy : oz;
+  out.nearX = out.invDx >= 0 ? 0 : 3;
+  out.nearY = out.invDy >= 0 ? 1 : 4;
+  out.nearZ = out.invDz >= 0 ? 2 : 5;
   return out;
 }
 
@@ -61,8 +75,14 @@ export const SLAB_FAR_SCALE = 1 + 2 * ((3 * Number.EPSILON / 2) / (1 - 3 * Numbe
 /**
  * The slab test of a prepared ray against the box [minX..maxX] x ... on the
  * interval [tMin, tMax]. Returns the entry t, or Infinity on a miss (no allocation).
- * With a zero direction component, invD is ±Infinity and (plane - o) may be 0,
- * giving NaN: every comparison is written so that NaN leaves the interval as it was.
+ *
+ * The sign of 1/d says which plane of a slab the ray meets first (Williams et
+ * al. 2005), so each axis costs two subtractions, two multiplications and two
+ * comparisons, and no min/max of the pair. A zero direction component gives
+ * invD = ±Infinity, and (plane - o) * invD is ±Infinity (the ray is inside or
+ * outside that slab for all t) or, with the origin exactly ON a plane, NaN.
+ * Every comparison is written `if (t > tMin) tMin = t`, which is false for NaN:
+ * a ray running along a face keeps its interval, as it must for a closed box.
  */
 export function slabEntry(
   r: PreparedRay,
@@ -70,29 +90,18 @@ export function slabEntry(
   maxX: number, maxY: number, maxZ: number,
   tMin: number, tMax: number,
 ): number {
-  // A zero direction component with the origin exactly ON a slab plane gives 0 * Infinity = NaN
-  // for that plane: the ray lies in the plane, inside the closed slab, so that axis does not
-  // narrow the interval (t0 === t0 && t1 === t1 is false for NaN). Without the check, the
-  // min/max ordering could turn the NaN into a miss of a box whose face the ray runs along.
-  let t0 = (minX - r.ox) * r.invDx, t1 = (maxX - r.ox) * r.invDx;
-  let near: number, far: number;
-  if (t0 === t0 && t1 === t1) {
-    near = t0 < t1 ? t0 : t1; far = t0 < t1 ? t1 : t0;
-    if (near > tMin) tMin = near;
-    if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
-  }
-  t0 = (minY - r.oy) * r.invDy; t1 = (maxY - r.oy) * r.invDy;
-  if (t0 === t0 && t1 === t1) {
-    near = t0 < t1 ? t0 : t1; far = t0 < t1 ? t1 : t0;
-    if (near > tMin) tMin = near;
-    if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
-  }
-  t0 = (minZ - r.oz) * r.invDz; t1 = (maxZ - r.oz) * r.invDz;
-  if (t0 === t0 && t1 === t1) {
-    near = t0 < t1 ? t0 : t1; far = t0 < t1 ? t1 : t0;
-    if (near > tMin) tMin = near;
-    if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
-  }
+  let near = r.invDx >= 0 ? (minX - r.ox) * r.invDx : (maxX - r.ox) * r.invDx;
+  let far = r.invDx >= 0 ? (maxX - r.ox) * r.invDx : (minX - r.ox) * r.invDx;
+  if (near > tMin) tMin = near;
+  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  near = r.invDy >= 0 ? (minY - r.oy) * r.invDy : (maxY - r.oy) * r.invDy;
+  far = r.invDy >= 0 ? (maxY - r.oy) * r.invDy : (minY - r.oy) * r.invDy;
+  if (near > tMin) tMin = near;
+  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  near = r.invDz >= 0 ? (minZ - r.oz) * r.invDz : (maxZ - r.oz) * r.invDz;
+  far = r.invDz >= 0 ? (maxZ - r.oz) * r.invDz : (minZ - r.oz) * r.invDz;
+  if (near > tMin) tMin = near;
+  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
   return tMin <= tMax ? tMin : Infinity;
 }
 
@@ -108,25 +117,47 @@ export function slabExit(
   maxX: number, maxY: number, maxZ: number,
   tMin: number, tMax: number,
 ): number {
-  // NaN planes (origin on a plane, zero direction) are skipped as in slabEntry.
-  let t0 = (minX - r.ox) * r.invDx, t1 = (maxX - r.ox) * r.invDx;
-  let near: number, far: number;
-  if (t0 === t0 && t1 === t1) {
-    near = t0 < t1 ? t0 : t1; far = t0 < t1 ? t1 : t0;
-    if (near > tMin) tMin = near;
-    if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
-  }
-  t0 = (minY - r.oy) * r.invDy; t1 = (maxY - r.oy) * r.invDy;
-  if (t0 === t0 && t1 === t1) {
-    near = t0 < t1 ? t0 : t1; far = t0 < t1 ? t1 : t0;
-    if (near > tMin) tMin = near;
-    if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
-  }
-  t0 = (minZ - r.oz) * r.invDz; t1 = (maxZ - r.oz) * r.invDz;
-  if (t0 === t0 && t1 === t1) {
-    near = t0 < t1 ? t0 : t1; far = t0 < t1 ? t1 : t0;
-    if (near > tMin) tMin = near;
-    if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
-  }
+  // The same six planes as slabEntry; it returns the other end of the interval.
+  let near = r.invDx >= 0 ? (minX - r.ox) * r.invDx : (maxX - r.ox) * r.invDx;
+  let far = r.invDx >= 0 ? (maxX - r.ox) * r.invDx : (minX - r.ox) * r.invDx;
+  if (near > tMin) tMin = near;
+  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  near = r.invDy >= 0 ? (minY - r.oy) * r.invDy : (maxY - r.oy) * r.invDy;
+  far = r.invDy >= 0 ? (maxY - r.oy) * r.invDy : (minY - r.oy) * r.invDy;
+  if (near > tMin) tMin = near;
+  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  near = r.invDz >= 0 ? (minZ - r.oz) * r.invDz : (maxZ - r.oz) * r.invDz;
+  far = r.invDz >= 0 ? (maxZ - r.oz) * r.invDz : (minZ - r.oz) * r.invDz;
+  if (near > tMin) tMin = near;
+  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
   return tMin <= tMax ? tMax : -Infinity;
+}
+
+/**
+ * slabEntry for a box stored at bounds[f .. f + 5] (minX, minY, minZ, maxX,
+ * maxY, maxZ), the node layout of the BVH, with the ray passed as plain
+ * numbers (origin, 1/d, and the near-plane offsets of PreparedRay) that a
+ * traversal keeps in locals for the whole walk. A box costs six loads, six
+ * subtractions, six multiplications and a few comparisons, with no branch on
+ * the data. Same NaN rule, same far-bound inflation, same result as slabEntry.
+ */
+export function boxEntry(
+  bounds: ArrayLike<number>, f: number,
+  ox: number, oy: number, oz: number, invDx: number, invDy: number, invDz: number,
+  nearX: number, nearY: number, nearZ: number, tMin: number, tMax: number,
+): number {
+  let exit = Infinity;
+  let near = (bounds[f + nearX] - ox) * invDx, far = (bounds[f + 3 - nearX] - ox) * invDx;
+  if (near > tMin) tMin = near;
+  if (far < exit) exit = far;
+  near = (bounds[f + nearY] - oy) * invDy; far = (bounds[f + 5 - nearY] - oy) * invDy;
+  if (near > tMin) tMin = near;
+  if (far < exit) exit = far;
+  near = (bounds[f + nearZ] - oz) * invDz; far = (bounds[f + 7 - nearZ] - oz) * invDz;
+  if (near > tMin) tMin = near;
+  if (far < exit) exit = far;
+  // One multiplication instead of three: scaling by a positive number keeps the order of the fars.
+  exit *= SLAB_FAR_SCALE;
+  if (tMax < exit) exit = tMax;
+  return tMin <= exit ? tMin : Infinity;
 }

@@ -31,13 +31,27 @@ export function intersectTriangle(
   tMax: number,
   out: TriangleHit,
 ): boolean {
-  const i0 = indices[3 * tri] * 3, i1 = indices[3 * tri + 1] * 3, i2 = indices[3 * tri + 2] * 3;
-  const { kx, ky, kz, sx, sy, sz } = r;
-  // Vertices relative to the origin, in the ray's axis order. (The origin's
-  // components are picked by a select, not from an array: no allocation per test.)
-  const oX = kx === 0 ? r.ox : kx === 1 ? r.oy : r.oz;
-  const oY = ky === 0 ? r.ox : ky === 1 ? r.oy : r.oz;
-  const oZ = kz === 0 ? r.ox : kz === 1 ? r.oy : r.oz;
+  return intersectTriangleAt(r, positions, indices[3 * tri] * 3, indices[3 * tri + 1] * 3, indices[3 * tri + 2] * 3, tMin, tMax, out);
+}
+
+/**
+ * The same test on the triangle whose vertices start at offsets i0, i1, i2 of
+ * `positions` (x, y, z each). Structures that copy their triangles' vertices
+ * into leaf order (the BVH: nine numbers a triangle) call this with
+ * 9i, 9i + 3, 9i + 6, and read one contiguous run instead of an index and three
+ * scattered vertices.
+ */
+export function intersectTriangleAt(
+  r: PreparedRay,
+  positions: ArrayLike<number>,
+  i0: number, i1: number, i2: number,
+  tMin: number,
+  tMax: number,
+  out: TriangleHit,
+): boolean {
+  const kx = r.kx, ky = r.ky, kz = r.kz, sx = r.sx, sy = r.sy, sz = r.sz;
+  // Vertices relative to the origin, in the ray's axis order (the origin is stored in that order).
+  const oX = r.okx, oY = r.oky, oZ = r.okz;
   const aX = positions[i0 + kx] - oX, aY = positions[i0 + ky] - oY, aZ = positions[i0 + kz] - oZ;
   const bX = positions[i1 + kx] - oX, bY = positions[i1 + ky] - oY, bZ = positions[i1 + kz] - oZ;
   const cX = positions[i2 + kx] - oX, cY = positions[i2 + ky] - oY, cZ = positions[i2 + kz] - oZ;

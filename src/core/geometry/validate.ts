@@ -35,11 +35,12 @@ export function validateMesh(mesh: TriangleMesh, name = 'mesh'): void {
   }
 }
 
-function requireVec3(name: string, v: unknown): Vec3 {
-  if (!Array.isArray(v) || v.length !== 3) throw new TypeError(`${name} must be an array [x, y, z]`);
+/** `name` and `part` are joined only for a message: validating runs once a ray, and must not build strings. */
+function requireVec3(name: string, part: string, v: unknown): Vec3 {
+  if (!Array.isArray(v) || v.length !== 3) throw new TypeError(`${name}${part} must be an array [x, y, z]`);
   for (let i = 0; i < 3; i++) {
     if (typeof v[i] !== 'number' || !Number.isFinite(v[i])) {
-      throw new RangeError(`${name}[${i}] must be a finite number, got ${describe(v[i])}`);
+      throw new RangeError(`${name}${part}[${i}] must be a finite number, got ${describe(v[i])}`);
     }
   }
   return v as Vec3;
@@ -48,8 +49,8 @@ function requireVec3(name: string, v: unknown): Vec3 {
 /** Checks a ray: finite origin, a finite non-zero direction, and tMin <= tMax (not NaN). */
 export function validateRay(ray: Ray, name = 'ray'): void {
   if (ray === null || typeof ray !== 'object') throw new TypeError(`${name} must be { origin, direction }, got ${describe(ray)}`);
-  requireVec3(`${name}.origin`, ray.origin);
-  const d = requireVec3(`${name}.direction`, ray.direction);
+  requireVec3(name, '.origin', ray.origin);
+  const d = requireVec3(name, '.direction', ray.direction);
   if (d[0] === 0 && d[1] === 0 && d[2] === 0) {
     throw new RangeError(`${name}.direction is the zero vector: a ray needs a direction`);
   }

@@ -17,7 +17,7 @@ import { meshBounds } from '../../../src/core/geometry/mesh';
 import { BVH, type BvhOptions } from '../../../src/core/bvh/bvh';
 import { traverseStack } from '../../../src/core/bvh/traverseStack';
 import { buildSphereTree, sphereTreeTightness, traverseSphereTree } from '../../../src/core/bvh/sphereTree';
-import type { Ray, TriangleMesh } from '../../../src/core/types';
+import type { Hit, Ray, TriangleMesh } from '../../../src/core/types';
 
 interface Scene { name: string; mesh: TriangleMesh }
 
@@ -45,12 +45,13 @@ function theirSahCost(bvh: MeshBVH): number {
   return cost / area(0);
 }
 
-/** Casts rays [from, to) of the set with our BVH; returns milliseconds and hits. */
+/** Casts rays [from, to) of the set with our BVH (one reused Ray and Hit); returns milliseconds and hits. */
 function ourRun(bvh: BVH, rays: RaySet, from: number, to: number, ray: Ray): { ms: number; hits: number } {
   let hits = 0;
+  const out: Hit = { t: 0, triangle: 0, u: 0, v: 0 };
   const t0 = performance.now();
   for (let i = from; i < to; i++) {
-    const hit = bvh.intersect(rayAt(rays, i, ray));
+    const hit = bvh.intersect(rayAt(rays, i, ray), out);
     if (hit) { hits++; blackhole.value += hit.triangle; }
   }
   return { ms: performance.now() - t0, hits };
