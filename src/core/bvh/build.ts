@@ -13,8 +13,8 @@ import type { Tracer } from '../trace';
 import type { TriangleMesh } from '../types';
 import { requireInteger } from '../errors';
 import {
-  allocateNodes, computeSkipLinks, trimNodes, writeBounds, writeInner, writeLeaf,
-  roundDownF32, roundUpF32, MAX_LEAF_SIZE, MAX_PRIMITIVES,
+  computeSkipLinks, trimNodes, viewNodes, writeBounds, writeInner, writeLeaf,
+  roundDownF32, roundUpF32, MAX_LEAF_SIZE, MAX_PRIMITIVES, BYTES_PER_NODE_F32, BYTES_PER_NODE_F64,
   type BvhNodes, type BvhPrecision,
 } from './layout';
 import { rangeBounds, longestAxis } from './buildUtils';
@@ -108,7 +108,9 @@ export function resolveBuildOptions(options: BvhBuildOptions = {}): ResolvedBuil
 export function buildNodes(boxes: Float32Array | Float64Array, options: ResolvedBuildOptions, trace?: Tracer<BvhBuildEvent>): BvhNodes {
   const n = boxes.length / 6;
   if (n > MAX_PRIMITIVES) throw new RangeError(`a BVH holds at most ${MAX_PRIMITIVES} primitives, got ${n}`);
-  const nodes = allocateNodes(options.precision, Math.max(1, 2 * n - 1), n);
+  // The nodes are written into scratch room for the most a tree can have (2n - 1)
+  // and copied out at their real count at the end.
+  const nodes = scratchNodes(options.precision, Math.max(1, 2 * n - 1), n);
   if (n === 0) return trimNodes(nodes, 0);
   const refs = new Uint32Array(n);
   for (let i = 0; i < n; i++) refs[i] = i;
@@ -179,11 +181,11 @@ export function buildNodes(boxes: Float32Array | Float64Array, options: Resolved
  * union of them) is exact in float32 and still contains its triangles; with
  * Float32Array positions the min and max already are float32 numbers.
  */
-export function meshBoxes(mesh: TriangleMesh, precision: BvhPrecision): Float32Array | Float64Array {
+export function meshBoxes(mesh: TriangleMesh, precision: BvhPrecision, scratch = false): Float32Array | Float64Array {
   const { positions: p, indices: ix } = mesh;
   const n = ix.length / 3;
   const exact = precision === 'float64' || p instanceof Float32Array;
-  const out = precision === 'float32' ? new Float32Array(6 * n) : new Float64Array(6 * n);
+  const out = scratch ? scratchBoxes(precision, n) : precision === 'float32' ? new Float32Array(6 * n) : new Float64Array(6 * n);
   for (let t = 0; t < n; t++) {
     const a = 3 * ix[3 * t], b = 3 * ix[3 * t + 1], c = 3 * ix[3 * t + 2], o = 6 * t;
     for (let k = 0; k < 3; k++) {
@@ -206,6 +208,39 @@ export function roundedBoxes(primitiveBoxes: Float64Array, precision: BvhPrecisi
     for (let k = 0; k < 3; k++) { out[i + k] = roundDownF32(primitiveBoxes[i + k]); out[i + 3 + k] = roundUpF32(primitiveBoxes[i + 3 + k]); }
   }
   return out;
+}
+
+// ---- Scratch memory reused from build to build ----
+// A build's working arrays (the primitive boxes it permutes, room for 2n - 1
+// nodes) are thrown away when it ends. Fresh memory is not free: the first
+// write to each page costs the operating system a page fault (the bench
+// measures it), so a scene rebuilt every frame would pay for all of it every
+// frame. These grow to the largest build so far and are reused after that.
+let scratchBoxBuffer = new ArrayBuffer(0);
+let scratchNodeBuffer = new ArrayBuffer(0);
+
+/** Lets the scratch memory go (the next build allocates it afresh): for an app done building. */
+export function releaseBuildScratch(): void {
+  scratchBoxBuffer = new ArrayBuffer(0);
+  scratchNodeBuffer = new ArrayBuffer(0);
+}
+
+function scratchBuffer(current: ArrayBuffer, bytes: number): ArrayBuffer {
+  // Grow by at least a quarter, so slowly growing scenes do not reallocate every time.
+  return current.byteLength >= bytes ? current : new ArrayBuffer(Math.max(bytes, Math.ceil(current.byteLength * 1.25 / 8) * 8));
+}
+
+/** Six numbers a primitive, in the build's scratch memory: valid until the next build. */
+export function scratchBoxes(precision: BvhPrecision, count: number): Float32Array | Float64Array {
+  const bytes = 6 * count * (precision === 'float32' ? 4 : 8);
+  scratchBoxBuffer = scratchBuffer(scratchBoxBuffer, bytes);
+  return precision === 'float32' ? new Float32Array(scratchBoxBuffer, 0, 6 * count) : new Float64Array(scratchBoxBuffer, 0, 6 * count);
+}
+
+function scratchNodes(precision: BvhPrecision, capacity: number, primitiveCount: number): BvhNodes {
+  const bytes = capacity * (precision === 'float32' ? BYTES_PER_NODE_F32 : BYTES_PER_NODE_F64);
+  scratchNodeBuffer = scratchBuffer(scratchNodeBuffer, bytes);
+  return viewNodes(precision, scratchNodeBuffer, 0, new Uint32Array(primitiveCount));
 }
 
 function prepareBuilder(state: BuildState, trace?: Tracer<BvhBuildEvent>): SplitFunction {

@@ -1,10 +1,12 @@
 /**
  * The BVH over a triangle mesh, as a RayAccelerator (registered as
  * `accelerators.bvh`). It owns the node arrays (layout.ts), the leaf order of
- * the triangles and a copy of their vertices in that order (nine numbers a
- * triangle, so a leaf reads its triangles from one contiguous run of memory
- * instead of an index and three scattered vertices), and a traversal stack
+ * the triangles and a copy of their vertex indices in that order (so a leaf
+ * reads its triangles' indices from consecutive memory), and a traversal stack
  * sized to the tree's depth, so a query allocates nothing per ray or per node.
+ * (A copy of the vertices themselves in leaf order, nine numbers a triangle,
+ * was measured too: no faster on the bench's meshes, three times the memory,
+ * and a slower build.)
  *
  * Options (defaults in brackets):
  *   builder   'median' | 'binned' | 'sweep' | 'lbvh'   ['binned']
@@ -27,22 +29,20 @@ export interface BvhOptions extends BvhBuildOptions {
   traversal?: BvhTraversal;
 }
 
-/** What a traversal needs: the nodes and the triangles' vertices in leaf order. */
+/** What a traversal needs: the nodes, the vertices, and the leaf-ordered vertex indices. */
 export interface BvhMeshData {
   nodes: BvhNodes;
-  /**
-   * Nine numbers a triangle (x, y, z of its three vertices), in leaf order:
-   * triangle `nodes.triangles[i]` is leafVertices[9i .. 9i + 8]. The same
-   * number type as the mesh's positions.
-   */
-  leafVertices: Float32Array | Float64Array;
+  positions: Float32Array | Float64Array;
+  /** Three vertex indices a triangle, in leaf order: triangle `nodes.triangles[i]` is leafIndices[3i..3i+2]. */
+  leafIndices: Uint32Array;
   /** Scratch for the stack traversals: depth + 2 entries is enough (one pending far child a level). */
   stack: Uint32Array;
 }
 
 export class BVH implements RayAccelerator, BvhMeshData {
   readonly nodes: BvhNodes;
-  readonly leafVertices: Float32Array | Float64Array;
+  readonly positions: Float32Array | Float64Array;
+  readonly leafIndices: Uint32Array;
   readonly stack: Uint32Array;
   readonly traversal: BvhTraversal;
   readonly options: Required<BvhOptions>;
@@ -58,8 +58,15 @@ export class BVH implements RayAccelerator, BvhMeshData {
     const resolved = resolveBuildOptions(options);
     this.options = { ...resolved, traversal };
     this.traversal = traversal;
-    this.nodes = buildNodes(meshBoxes(mesh, resolved.precision), resolved, trace);
-    this.leafVertices = leafOrderVertices(mesh, this.nodes.triangles);
+    // The boxes live in the builder's reused scratch memory: the build permutes them and is done with them.
+    this.nodes = buildNodes(meshBoxes(mesh, resolved.precision, true), resolved, trace);
+    this.positions = mesh.positions;
+    const tris = this.nodes.triangles, ix = mesh.indices;
+    this.leafIndices = new Uint32Array(tris.length * 3);
+    for (let i = 0; i < tris.length; i++) {
+      const t = 3 * tris[i];
+      this.leafIndices[3 * i] = ix[t]; this.leafIndices[3 * i + 1] = ix[t + 1]; this.leafIndices[3 * i + 2] = ix[t + 2];
+    }
     this.depth = maxDepthOf(this.nodes);
     this.stack = new Uint32Array(this.depth + 2);
   }
@@ -79,7 +86,7 @@ export class BVH implements RayAccelerator, BvhMeshData {
     for (let i = 0; i < n.nodeCount; i++) if (isLeaf(n, i)) leaves++;
     if (Number.isNaN(this.cachedSah)) this.cachedSah = sahCost(n);
     return {
-      bytes: n.buffer.byteLength + n.triangles.byteLength + this.leafVertices.byteLength + this.stack.byteLength,
+      bytes: n.buffer.byteLength + n.triangles.byteLength + this.leafIndices.byteLength + this.stack.byteLength,
       nodes: n.nodeCount,
       leaves,
       maxDepth: this.depth,
@@ -87,20 +94,6 @@ export class BVH implements RayAccelerator, BvhMeshData {
       triangles: n.triangles.length,
     };
   }
-}
-
-/** The vertices of each triangle in leaf order, nine numbers a triangle, in the positions' number type. */
-export function leafOrderVertices(mesh: TriangleMesh, triangles: Uint32Array): Float32Array | Float64Array {
-  const { positions: p, indices: ix } = mesh;
-  const out = p instanceof Float32Array ? new Float32Array(9 * triangles.length) : new Float64Array(9 * triangles.length);
-  for (let i = 0, o = 0; i < triangles.length; i++) {
-    const t = 3 * triangles[i];
-    for (let v = 0; v < 3; v++, o += 3) {
-      const k = 3 * ix[t + v];
-      out[o] = p[k]; out[o + 1] = p[k + 1]; out[o + 2] = p[k + 2];
-    }
-  }
-  return out;
 }
 
 /** Builds a BVH over `mesh` (see the options above); `trace` records the build steps. */

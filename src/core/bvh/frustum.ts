@@ -128,7 +128,7 @@ export function packPlanes(planes: Plane[]): Float64Array {
 /** The triangles of `bvh` whose boxes meet the frustum, by a walk with an explicit stack. */
 export function cullFrustum(bvh: BvhMeshData, planes: Plane[], trace?: Tracer<FrustumEvent>): FrustumResult {
   const packed = packPlanes(planes), planeCount = planes.length;
-  const { nodes, leafVertices: p, stack } = bvh;
+  const { nodes, positions: p, leafIndices, stack } = bvh;
   const { bounds: b, floatStride, nodeCount, triangles } = nodes;
   const accepted = new Uint32Array(triangles.length);
   const where = { plane: -1 };
@@ -165,7 +165,7 @@ export function cullFrustum(bvh: BvhMeshData, planes: Plane[], trace?: Tracer<Fr
     // A straddling leaf: the same test on each triangle's own box (as brute force would).
     const first = leafFirst(nodes, node), end = first + leafCount(nodes, node);
     for (let i = first; i < end; i++) {
-      const a = 9 * i, c = a + 3, d = a + 6;
+      const a = 3 * leafIndices[3 * i], c = 3 * leafIndices[3 * i + 1], d = 3 * leafIndices[3 * i + 2];
       trianglesTested++;
       const ok = classifyBox(packed, planeCount,
         Math.min(p[a], p[c], p[d]), Math.min(p[a + 1], p[c + 1], p[d + 1]), Math.min(p[a + 2], p[c + 2], p[d + 2]),

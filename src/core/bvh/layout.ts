@@ -60,13 +60,6 @@ export const MAX_PRIMITIVES = 1 << 27;
 const FIRST_MASK = (1 << 27) - 1;
 const AXIS_MASK = 3;
 
-/** Allocates room for `capacity` nodes in one ArrayBuffer. */
-export function allocateNodes(precision: BvhPrecision, capacity: number, primitiveCount: number): BvhNodes {
-  const bytesPerNode = precision === 'float32' ? BYTES_PER_NODE_F32 : BYTES_PER_NODE_F64;
-  const buffer = new ArrayBuffer(bytesPerNode * capacity);
-  return viewNodes(precision, buffer, 0, new Uint32Array(primitiveCount));
-}
-
 /** The views of a node buffer holding `nodeCount` nodes. */
 export function viewNodes(precision: BvhPrecision, buffer: ArrayBuffer, nodeCount: number, triangles: Uint32Array): BvhNodes {
   if (precision === 'float32') {

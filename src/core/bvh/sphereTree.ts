@@ -17,7 +17,7 @@
 import type { Hit, Ray } from '../types';
 import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, type PreparedRay } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangleAt } from '../geometry/triangle';
+import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
 import { LEAF_FLAG, isLeaf, leafCount, leafFirst, roundUpF32, type BvhNodes } from './layout';
 import type { BvhMeshData } from './bvh';
 import type { TraversalCounters } from './traverseStack';
@@ -48,7 +48,7 @@ export interface SphereTree {
  * while the nodes are walked in their depth-first order: O(N depth).
  */
 export function buildSphereTree(bvh: BvhMeshData): SphereTree {
-  const { nodes, leafVertices: p } = bvh;
+  const { nodes, positions: p, leafIndices } = bvh;
   const { nodeCount, bounds: b, floatStride } = nodes;
   const f32 = nodes.precision === 'float32';
   const spheres = f32 ? new Float32Array(4 * nodeCount) : new Float64Array(4 * nodeCount);
@@ -66,7 +66,8 @@ export function buildSphereTree(bvh: BvhMeshData): SphereTree {
     path[depth++] = n;
     if (!isLeaf(nodes, n)) continue;
     const first = leafFirst(nodes, n), end = first + leafCount(nodes, n);
-    for (let v = 9 * first; v < 9 * end; v += 3) {
+    for (let i = 3 * first; i < 3 * end; i++) {
+      const v = 3 * leafIndices[i];
       for (let a = 0; a < depth; a++) {
         const s = 4 * path[a];
         const dx = p[v] - spheres[s], dy = p[v + 1] - spheres[s + 1], dz = p[v + 2] - spheres[s + 2];
@@ -129,7 +130,7 @@ export function traverseSphereTree(
   tree: SphereTree, bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<SphereEvent>, counters?: TraversalCounters,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { leafVertices, stack } = bvh;
+  const { positions, leafIndices, stack } = bvh;
   const { nodes, spheres: s } = tree;
   const { words: w, nodeCount, wordStride, wordOffset, triangles } = nodes;
   if (stackT.length < stack.length) stackT = new Float64Array(stack.length);
@@ -161,7 +162,7 @@ export function traverseSphereTree(
     } else {
       const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
       for (let i = first; i < end; i++) {
-        const hit = intersectTriangleAt(r, leafVertices, 9 * i, 9 * i + 3, 9 * i + 6, tMin, tClosest, scratchHit);
+        const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
         tested++;
         trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
         if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {

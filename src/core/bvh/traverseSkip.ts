@@ -37,7 +37,7 @@ export function traverseSkip(
   bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhSkipEvent>, counters?: TraversalCounters, out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { nodes, leafVertices: v } = bvh;
+  const { nodes, positions, leafIndices: li } = bvh;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
   // The ray in locals for the whole walk (the box test's inputs).
   const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz, nx = r.nearX, ny = r.nearY, nz = r.nearZ;
@@ -63,7 +63,7 @@ export function traverseSkip(
     }
     const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
     for (let i = first; i < end; i++) {
-      const hit = intersectTriangleAt(r, v, 9 * i, 9 * i + 3, 9 * i + 6, tMin, tClosest, scratchHit);
+      const hit = intersectTriangleAt(r, positions, 3 * li[3 * i], 3 * li[3 * i + 1], 3 * li[3 * i + 2], tMin, tClosest, scratchHit);
       tested++;
       trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
       if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {

@@ -54,7 +54,7 @@ export function traverseStack(
   bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhStackEvent>, counters?: TraversalCounters, out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { nodes, leafVertices: v, stack } = bvh;
+  const { nodes, positions, leafIndices: li, stack } = bvh;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
   if (stackT.length < stack.length) stackT = new Float64Array(stack.length);
   const tStack = stackT;
@@ -91,7 +91,7 @@ export function traverseStack(
       // Leaf: test its triangles, keeping the closest (ties to the lower index).
       const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
       for (let i = first; i < end; i++) {
-        const hit = intersectTriangleAt(r, v, 9 * i, 9 * i + 3, 9 * i + 6, tMin, tClosest, scratchHit);
+        const hit = intersectTriangleAt(r, positions, 3 * li[3 * i], 3 * li[3 * i + 1], 3 * li[3 * i + 2], tMin, tClosest, scratchHit);
         tested++;
         trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
         if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {

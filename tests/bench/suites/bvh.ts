@@ -15,6 +15,7 @@ import { randomSoup } from '../../../src/core/scenes/soup';
 import { primaryRays, randomRays, rayAt, type RaySet } from '../../../src/core/scenes/rays';
 import { meshBounds } from '../../../src/core/geometry/mesh';
 import { BVH, type BvhOptions } from '../../../src/core/bvh/bvh';
+import { releaseBuildScratch } from '../../../src/core/bvh/build';
 import { traverseStack } from '../../../src/core/bvh/traverseStack';
 import { buildSphereTree, sphereTreeTightness, traverseSphereTree } from '../../../src/core/bvh/sphereTree';
 import type { Hit, Ray, TriangleMesh } from '../../../src/core/types';
@@ -127,22 +128,25 @@ export const bvhSuite: BenchSuite = {
     };
     const build: BenchTable = {
       title: 'SAH build, ours vs three-mesh-bvh (best of runs; SAH cost by one formula, C_trav = C_isect = 1)',
-      columns: ['scene', 'ours build ms', 'theirs build ms', 'speed ratio', 'ours SAH cost', 'theirs SAH cost', 'ours nodes', 'theirs nodes', 'ours bytes'],
+      columns: ['scene', 'ours first build ms', 'ours rebuild ms', 'theirs build ms', 'ratio (first)', 'ratio (rebuild)', 'ours SAH cost', 'theirs SAH cost', 'ours nodes', 'theirs nodes', 'ours bytes'],
       rows: [],
       notes: [],
     };
-    const ratios: number[] = [], buildRatios: number[] = [];
+    const ratios: number[] = [], buildRatios: number[] = [], rebuildRatios: number[] = [];
     for (const scene of scenes) {
       const n = scene.mesh.indices.length / 3;
       ctx.log(`${scene.name}: building`);
-      // Builds alternate (ours, theirs, ours, theirs) and each keeps its best time.
+      // Builds alternate (ours, theirs, ours, theirs). Ours: the first build after letting
+      // the builder's scratch memory go (it pays the page faults of fresh memory), and the
+      // best rebuild (reusing it, as a scene rebuilt every frame does). Theirs: best of the runs.
       // Their constructor reorders the geometry's index, so each run gets a fresh copy (made outside the clock).
       let bvh: BVH | null = null, theirs: MeshBVH | null = null;
-      let oursMs = Infinity, theirsMs = Infinity;
-      for (let run = 0; run < (quick ? 3 : 2); run++) {
+      let firstMs = Infinity, oursMs = Infinity, theirsMs = Infinity;
+      releaseBuildScratch();
+      for (let run = 0; run < (quick ? 3 : 3); run++) {
         let t0 = performance.now();
         bvh = new BVH(scene.mesh, ours);
-        oursMs = Math.min(oursMs, performance.now() - t0);
+        if (run === 0) firstMs = performance.now() - t0; else oursMs = Math.min(oursMs, performance.now() - t0);
         const geometry = toGeometry(scene.mesh);
         t0 = performance.now();
         theirs = new MeshBVH(geometry, { strategy: SAH });
@@ -152,8 +156,9 @@ export const bvhSuite: BenchSuite = {
       const stats = our.stats();
       const theirNodes = (their as unknown as { _roots: ArrayBuffer[] })._roots[0].byteLength / 32;
       const theirCost = theirSahCost(their);
-      buildRatios.push(theirsMs / oursMs);
-      build.rows.push([scene.name, oursMs, theirsMs, `${(theirsMs / oursMs).toFixed(2)}x`, stats.sahCost, theirCost, stats.nodes, theirNodes, stats.bytes]);
+      buildRatios.push(theirsMs / firstMs);
+      rebuildRatios.push(theirsMs / oursMs);
+      build.rows.push([scene.name, firstMs, oursMs, theirsMs, `${(theirsMs / firstMs).toFixed(2)}x`, `${(theirsMs / oursMs).toFixed(2)}x`, stats.sahCost, theirCost, stats.nodes, theirNodes, stats.bytes]);
 
       const bounds = meshBounds(scene.mesh);
       const raySets: [string, RaySet][] = [['primary', primaryRays(bounds, side, side)], ['random', randomRays(bounds, randomCount)]];
@@ -167,9 +172,56 @@ export const bvhSuite: BenchSuite = {
     const min = (xs: number[]) => Math.min(...xs).toFixed(2);
     versus.notes!.push(`first-hit speed ratio ours/theirs: min ${min(ratios)}x over ${ratios.length} runs (goal: 3x)`);
     versus.notes!.push('hit counts differ only where the two triangle tests disagree on edge-grazing rays (ours is watertight, Woop et al. 2013)');
-    build.notes!.push(`SAH build speed ratio theirs/ours: min ${min(buildRatios)}x (goal: 3x, with an SAH cost no worse)`);
+    build.notes!.push(`SAH build speed ratio theirs/ours: min ${min(buildRatios)}x for a first build, ${min(rebuildRatios)}x for a rebuild (goal: 3x, with an SAH cost no worse)`);
     build.notes!.push('ours: binned SAH, 16 bins (fewer on small nodes), leaves of at most 4; theirs: strategy SAH (8 bins), targetLeafSize 10 (its default). Our build time includes validating the mesh (theirs does not validate).');
     versus.notes!.push('both run the same rays alternately in chunks of 50k after a 20k-ray warm-up; Mrays/s = rays / summed time');
+
+    // The trade: build time against tree quality against query speed, for the
+    // binned builder's two knobs that matter (axes binned, leaf size), beside
+    // theirs, on the largest mesh of the run; the same rays for every tree.
+    const big = scenes[scenes.length > 1 ? 1 : 0];
+    const bigBounds = meshBounds(big.mesh);
+    const tradePrimary = strided(primaryRays(bigBounds, side, side), quick ? 20_000 : 200_000);
+    const tradeRandom = randomRays(bigBounds, quick ? 20_000 : 200_000, 11);
+    const trade: BenchTable = {
+      title: `Build time vs SAH cost vs first-hit speed on ${big.name} (binned SAH, 16 bins; ${tradePrimary.count} primary, ${tradeRandom.count} random rays)`,
+      columns: ['tree', 'first build ms', 'rebuild ms', 'SAH cost', 'nodes', 'primary Mrays/s', 'random Mrays/s', 'build speed vs theirs (first / rebuild)', 'primary vs theirs', 'random vs theirs'],
+      rows: [],
+      notes: ['ours: first build after releasing the scratch memory, then one rebuild; theirs: best of 2. Every ratio is ours against theirs in this run (build: theirs ms / ours ms)'],
+    };
+    {
+      let theirsMs = Infinity, theirs: MeshBVH | null = null;
+      for (let run = 0; run < 2; run++) {
+        const geometry = toGeometry(big.mesh);
+        const t0 = performance.now();
+        theirs = new MeshBVH(geometry, { strategy: SAH });
+        theirsMs = Math.min(theirsMs, performance.now() - t0);
+      }
+      const their = theirs as unknown as MeshBVH;
+      const tray = new ThreeRay(new Vector3(), new Vector3());
+      theirRun(their, strided(tradePrimary, 10_000), 0, 10_000, tray);
+      const rate = (rays: RaySet) => { const r = theirRun(their, rays, 0, rays.count, tray); return rays.count / r.ms / 1000; };
+      const theirPrimary = rate(tradePrimary), theirRandom = rate(tradeRandom);
+      const theirNodes = (their as unknown as { _roots: ArrayBuffer[] })._roots[0].byteLength / 32;
+      trade.rows.push(['three-mesh-bvh SAH, leaves <= 10', theirsMs, theirsMs, theirSahCost(their), theirNodes, theirPrimary, theirRandom, '1.00x', '1.00x', '1.00x']);
+      for (const binAxes of ['all', 'longest'] as const) {
+        for (const leafSize of [4, 8]) {
+          releaseBuildScratch();
+          let t0 = performance.now();
+          let tree = new BVH(big.mesh, { builder: 'binned', bins: 16, binAxes, leafSize });
+          const ms = performance.now() - t0;
+          t0 = performance.now();
+          tree = new BVH(big.mesh, { builder: 'binned', bins: 16, binAxes, leafSize });
+          const rebuildMs = performance.now() - t0;
+          const t = tree;
+          ourRate(t, strided(tradePrimary, 10_000));
+          const primary = ourRate(t, tradePrimary), random = ourRate(t, tradeRandom);
+          const st = t.stats();
+          trade.rows.push([`ours, binAxes ${binAxes}, leaves <= ${leafSize}`, ms, rebuildMs, st.sahCost, st.nodes, primary, random,
+            `${(theirsMs / ms).toFixed(2)}x / ${(theirsMs / rebuildMs).toFixed(2)}x`, `${(primary / theirPrimary).toFixed(2)}x`, `${(random / theirRandom).toFixed(2)}x`]);
+        }
+      }
+    }
 
     // Our builders and traversals side by side, on the first scene.
     const scene = scenes[0];
@@ -211,6 +263,6 @@ export const bvhSuite: BenchSuite = {
         ['spheres', tight.sphereArea, tight.sphereVolume, sphereCount.nodesVisited / few.count, sphereCount.trianglesTested / few.count, few.count / sphereMs / 1000],
       ],
     };
-    return [versus, build, table, spheres];
+    return [versus, build, trade, table, spheres];
   },
 };

@@ -63,7 +63,7 @@ describe('node layout (median split, one triangle a leaf)', () => {
   it('reports stats: bytes of its arrays, nodes, leaves, depth and SAH cost', () => {
     const s = bvh.stats();
     expect(s).toMatchObject({ nodes: 7, leaves: 4, maxDepth: 2, triangles: 4 });
-    expect(s.bytes).toBe(7 * 32 + 4 * 4 + 4 * 9 * bvh.leafVertices.BYTES_PER_ELEMENT + bvh.stack.byteLength);
+    expect(s.bytes).toBe(7 * 32 + 4 * 4 + 12 * 4 + bvh.stack.byteLength);
     expect(s.sahCost).toBeGreaterThan(0);
   });
 
