@@ -1,7 +1,7 @@
 /** The BVH's public API (re-exported from src/core/index.ts). */
 export { BVH, buildBvh, type BvhOptions, type BvhTraversal, type BvhMeshData } from './bvh';
 export {
-  buildNodes as buildBvhNodes, resolveBuildOptions as resolveBvhBuildOptions, BVH_BUILD_STEPS, bvhBuildSource,
+  buildNodes as buildBvhNodes, resolveBuildOptions as resolveBvhBuildOptions, releaseBuildScratch as releaseBvhBuildScratch, BVH_BUILD_STEPS, bvhBuildSource,
   type BvhBuilder, type BvhBuildOptions, type BvhBuildEvent,
 } from './build';
 export { BVH_MEDIAN_STEPS, bvhMedianSource, type MedianEvent as BvhMedianEvent } from './buildMedian';

@@ -133,6 +133,8 @@ export const bvhSuite: BenchSuite = {
       notes: [],
     };
     const ratios: number[] = [], buildRatios: number[] = [], rebuildRatios: number[] = [];
+    // Warm both builders up on a small mesh, so no "first build" below also pays for compiling the code.
+    { const warm = torusKnot(20_000); new BVH(warm, ours); new MeshBVH(toGeometry(warm), { strategy: SAH }); }
     for (const scene of scenes) {
       const n = scene.mesh.indices.length / 3;
       ctx.log(`${scene.name}: building`);
