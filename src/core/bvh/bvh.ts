@@ -77,8 +77,12 @@ export class BVH implements RayAccelerator, BvhMeshData {
   }
 
   occluded(ray: Ray): boolean {
-    return (this.traversal === 'stack' ? traverseStack(this, ray, true) : traverseSkip(this, ray, true)) !== null;
+    const out = this.shadowHit;
+    return (this.traversal === 'stack' ? traverseStack(this, ray, true, undefined, undefined, out) : traverseSkip(this, ray, true, undefined, undefined, out)) !== null;
   }
+
+  /** Scratch for occluded(): a shadow ray needs only whether, not where. */
+  private readonly shadowHit: Hit = { t: 0, triangle: -1, u: 0, v: 0 };
 
   stats(): StructureStats {
     const n = this.nodes;

@@ -402,6 +402,14 @@ class BvhTraversalWidget implements Widget {
     this.dynamic.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints([o, o.clone().addScaledVector(d, nearest ?? far / len)]), new THREE.LineBasicMaterial({ color: 0xff6b6b })));
     states.forEach((s, i) => {
       const kind = this.tracks[i].kind;
+      // The boxes this walk has gone into so far: the ray's path down the tree.
+      for (const n of s.entered) {
+        if (n === s.current) continue;
+        const edges = boxEdges(this.nodes[n].box, this.dual ? COLOR[kind].hex : 0xffcb6b);
+        (edges.material as THREE.LineBasicMaterial).transparent = true;
+        (edges.material as THREE.LineBasicMaterial).opacity = 0.9;
+        this.dynamic.add(edges);
+      }
       if (s.current >= 0) {
         const box = this.nodes[s.current].box;
         this.dynamic.add(boxEdges(box, this.dual ? COLOR[kind].hex : 0xffffff));
