@@ -73,7 +73,7 @@ export function buildBinned(prims: KdPrimitives, opts: ResolvedKdOptions, trace?
       trace?.({ step: 'leaf', node, path, depth, count, reason, primitives: refsOf(item.refs, count) }); // @step leaf
       continue;
     }
-    const parts = partition(item, bestAxis, split, true);
+    const parts = partition(item, bestAxis, split, true, builder.chunks);
     const left = builder.makeInner(node, bestAxis, split);
     trace?.({ // @step split
       step: 'split', node, path, axis: bestAxis, position: split, cost: bestCost, leafCost: leafCost(opts, count),

@@ -41,7 +41,7 @@ export function buildCentre(prims: KdPrimitives, opts: ResolvedKdOptions, trace?
       trace?.({ step: 'leaf', node, path, depth, count, reason, primitives: refsOf(item.refs, count) }); // @step leaf
       continue;
     }
-    const parts = partition(item, axis, split, true);
+    const parts = partition(item, axis, split, true, builder.chunks);
     const left = builder.makeInner(node, axis, split);
     trace?.({ // @step split
       step: 'split', node, path, axis, position: split, cost, leafCost: leafCost(opts, count),

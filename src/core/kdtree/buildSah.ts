@@ -35,6 +35,7 @@ import type { KdPrimitives } from './primitives';
 import * as costs from './options';
 import { leafCost, storeSplit, type ResolvedKdOptions } from './options';
 import * as classification from './builder';
+import type { Chunks } from '../chunks';
 import { KdTreeBuilder, cellToAABB, partition, pushChildren, refsOf, separates, type KdBuildEvent, type KdLeafReason, type KdWorkItem } from './builder';
 
 export const kdBuildSahSource = 'src/core/kdtree/buildSah.ts';
@@ -56,7 +57,7 @@ export function buildSah(prims: KdPrimitives, opts: ResolvedKdOptions, trace?: T
   const builder = new KdTreeBuilder(prims, opts);
   const root = builder.root();
   // Sort the events once, here at the root; every node below only filters and merges.
-  const [rootPos, rootMeta] = eventsOf(root.boxes, root.count, opts.dims, identityMap(root.count));
+  const [rootPos, rootMeta] = eventsOf(root.boxes, root.count, opts.dims, identityMap(root.count), builder.chunks);
   const order = sortedOrder(rootPos, rootMeta);
   const stack: SahWorkItem[] = [{ ...root, eventPos: gather(rootPos, order), eventMeta: gather(rootMeta, order) }];
   while (stack.length > 0) {
@@ -72,7 +73,7 @@ export function buildSah(prims: KdPrimitives, opts: ResolvedKdOptions, trace?: T
       else if (best.cost >= leafCost(opts, count)) reason = 'cost';
       else if (!(split >= cell[best.axis] && split <= cell[3 + best.axis])) reason = 'precision';
     }
-    const sides = new Uint8Array(count);
+    const sides = builder.chunks.uint8(count);
     let nLeft = 0, nRight = 0;
     if (reason === null && best !== null) {
       for (let i = 0; i < count; i++) {
@@ -88,13 +89,13 @@ export function buildSah(prims: KdPrimitives, opts: ResolvedKdOptions, trace?: T
       continue;
     }
     const { axis } = best;
-    const parts = partition(item, axis, split, best.planarLeft);
+    const parts = partition(item, axis, split, best.planarLeft, builder.chunks);
     const left = builder.makeInner(node, axis, split);
     trace?.({ // @step split
       step: 'split', node, path, axis, position: split, cost: best.cost, leafCost: leafCost(opts, count),
       countLeft: nLeft, countRight: nRight, left, right: left + 1,
     });
-    const [leftEvents, rightEvents] = splitEvents(item, sides, parts.left.boxes, parts.right.boxes, opts.dims);
+    const [leftEvents, rightEvents] = splitEvents(item, sides, parts.left.boxes, parts.right.boxes, opts.dims, builder.chunks);
     const children = stack.length;
     pushChildren(stack, item, axis, split, left, parts, trace !== undefined);
     Object.assign(stack[children], rightEvents);
@@ -159,11 +160,11 @@ function sweep(item: SahWorkItem, opts: ResolvedKdOptions, trace?: Tracer<KdBuil
 }
 
 /** Step 3: the children's sorted event lists, by filtering the parent's and merging in the straddlers' new events. */
-function splitEvents(item: SahWorkItem, sides: Uint8Array, leftBoxes: Float64Array, rightBoxes: Float64Array, dims: number):
+function splitEvents(item: SahWorkItem, sides: Uint8Array, leftBoxes: Float64Array, rightBoxes: Float64Array, dims: number, chunks: Chunks):
   [{ eventPos: Float64Array; eventMeta: Uint32Array }, { eventPos: Float64Array; eventMeta: Uint32Array }] {
   const { count, eventPos, eventMeta } = item;
   // Local indices of each reference in the children, in the order partition() used.
-  const leftMap = new Int32Array(count).fill(-1), rightMap = new Int32Array(count).fill(-1);
+  const leftMap = chunks.int32(count).fill(-1), rightMap = chunks.int32(count).fill(-1);
   let nl = 0, nr = 0;
   const straddlersLeft: number[] = [], straddlersRight: number[] = [];
   for (let i = 0; i < count; i++) {
@@ -179,8 +180,8 @@ function splitEvents(item: SahWorkItem, sides: Uint8Array, leftBoxes: Float64Arr
     for (let k = 0; k < dims; k++) events += item.boxes[6 * i + k] === item.boxes[6 * i + 3 + k] ? 1 : 2;
     if (sides[i] === SIDE_LEFT) keptLeft += events; else keptRight += events;
   }
-  const lPos = new Float64Array(keptLeft), lMeta = new Uint32Array(keptLeft);
-  const rPos = new Float64Array(keptRight), rMeta = new Uint32Array(keptRight);
+  const lPos = chunks.float64(keptLeft), lMeta = chunks.uint32(keptLeft);
+  const rPos = chunks.float64(keptRight), rMeta = chunks.uint32(keptRight);
   let l = 0, r = 0;
   for (let e = 0; e < eventPos.length; e++) {
     const ref = eventMeta[e] >>> 4, side = sides[ref];
@@ -188,14 +189,14 @@ function splitEvents(item: SahWorkItem, sides: Uint8Array, leftBoxes: Float64Arr
     else if (side === SIDE_RIGHT) { rPos[r] = eventPos[e]; rMeta[r++] = ((rightMap[ref] << 4) | (eventMeta[e] & 15)) >>> 0; }
   }
   return [
-    mergeEvents(lPos, lMeta, ...sortedEventsOf(leftBoxes, straddlersLeft, dims)),
-    mergeEvents(rPos, rMeta, ...sortedEventsOf(rightBoxes, straddlersRight, dims)),
+    mergeEvents(lPos, lMeta, ...sortedEventsOf(leftBoxes, straddlersLeft, dims, chunks), chunks),
+    mergeEvents(rPos, rMeta, ...sortedEventsOf(rightBoxes, straddlersRight, dims, chunks), chunks),
   ];
 }
 
 /** The events of the boxes of the listed local references, sorted. */
-function sortedEventsOf(boxes: Float64Array, refs: number[], dims: number): [Float64Array, Uint32Array] {
-  const [pos, meta] = eventsOf(boxes, refs.length, dims, refs);
+function sortedEventsOf(boxes: Float64Array, refs: number[], dims: number, chunks: Chunks): [Float64Array, Uint32Array] {
+  const [pos, meta] = eventsOf(boxes, refs.length, dims, refs, chunks);
   if (pos.length <= 32) {
     // Few straddlers (the usual case): an insertion sort in place beats an index sort.
     for (let i = 1; i < pos.length; i++) {
@@ -211,12 +212,12 @@ function sortedEventsOf(boxes: Float64Array, refs: number[], dims: number): [Flo
 }
 
 /** Events of `n` references; reference j has local index refs[j] and its box at boxes[6 * refs[j]]. */
-function eventsOf(boxes: Float64Array, n: number, dims: number, refs: ArrayLike<number>): [Float64Array, Uint32Array] {
+function eventsOf(boxes: Float64Array, n: number, dims: number, refs: ArrayLike<number>, chunks: Chunks): [Float64Array, Uint32Array] {
   let total = 0;
   for (let j = 0; j < n; j++) {
     for (let k = 0; k < dims; k++) total += boxes[6 * refs[j] + k] === boxes[6 * refs[j] + 3 + k] ? 1 : 2;
   }
-  const pos = new Float64Array(total), meta = new Uint32Array(total);
+  const pos = chunks.float64(total), meta = chunks.uint32(total);
   let e = 0;
   for (let j = 0; j < n; j++) {
     const ref = refs[j];
@@ -249,10 +250,12 @@ function gather<T extends Float64Array | Uint32Array>(values: T, order: Uint32Ar
   return out;
 }
 
-function mergeEvents(aPos: Float64Array, aMeta: Uint32Array, bPos: Float64Array, bMeta: Uint32Array):
+function mergeEvents(aPos: Float64Array, aMeta: Uint32Array, bPos: Float64Array, bMeta: Uint32Array, chunks: Chunks):
   { eventPos: Float64Array; eventMeta: Uint32Array } {
+  // No straddlers (most nodes): the filtered list is the child's list as it is.
+  if (bPos.length === 0) return { eventPos: aPos, eventMeta: aMeta };
   const n = aPos.length + bPos.length;
-  const eventPos = new Float64Array(n), eventMeta = new Uint32Array(n);
+  const eventPos = chunks.float64(n), eventMeta = chunks.uint32(n);
   let i = 0, j = 0, o = 0;
   while (i < aPos.length && j < bPos.length) {
     if (before(aPos[i], aMeta[i], bPos[j], bMeta[j]) <= 0) { eventPos[o] = aPos[i]; eventMeta[o++] = aMeta[i++]; }

@@ -70,7 +70,7 @@ export function buildVvh(prims: KdPrimitives, opts: ResolvedKdOptions, trace?: T
       trace?.({ step: 'leaf', node, path, depth, count, reason, primitives: refsOf(item.refs, count) }); // @step leaf
       continue;
     }
-    const parts = partition(item, bestAxis, split, true);
+    const parts = partition(item, bestAxis, split, true, builder.chunks);
     const left = builder.makeInner(node, bestAxis, split);
     trace?.({ // @step split
       step: 'split', node, path, axis: bestAxis, position: split, cost: bestCost, leafCost: leafCost(opts, count),

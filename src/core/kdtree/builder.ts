@@ -20,6 +20,7 @@ import type { TraceEvent } from '../trace';
 import { KdTree, innerWord, leafWord } from './layout';
 import type { KdPrimitives } from './primitives';
 import { cellMeasure, type ResolvedKdOptions } from './options';
+import { Chunks } from '../chunks';
 
 export type KdLeafReason = 'small' | 'depth' | 'cost' | 'no-split' | 'precision';
 
@@ -63,6 +64,8 @@ export class KdTreeBuilder {
   private readonly opts: ResolvedKdOptions;
   private readonly prims: KdPrimitives;
   readonly rootCell: Float64Array;
+  /** Where the build's per-node arrays come from; dropped with the builder. */
+  readonly chunks = new Chunks();
 
   constructor(prims: KdPrimitives, opts: ResolvedKdOptions) {
     this.prims = prims;
@@ -109,7 +112,7 @@ export class KdTreeBuilder {
 }
 
 /** Splits a work item's references by the plane `split` on `axis` (see the table at the top). */
-export function partition(item: KdWorkItem, axis: number, split: number, planarLeft: boolean): KdPartition {
+export function partition(item: KdWorkItem, axis: number, split: number, planarLeft: boolean, chunks: Chunks): KdPartition {
   const { count, boxes } = item;
   let nLeft = 0, nRight = 0;
   for (let i = 0; i < count; i++) {
@@ -117,8 +120,9 @@ export function partition(item: KdWorkItem, axis: number, split: number, planarL
     if (side !== SIDE_RIGHT) nLeft++;
     if (side !== SIDE_LEFT) nRight++;
   }
-  const left = { refs: new Uint32Array(nLeft), boxes: new Float64Array(6 * nLeft), count: nLeft };
-  const right = { refs: new Uint32Array(nRight), boxes: new Float64Array(6 * nRight), count: nRight };
+  // The children's arrays are pieces of the build's chunks (see chunks.ts: a fresh typed array a node is slow).
+  const left = { refs: chunks.uint32(nLeft), boxes: chunks.float64(6 * nLeft), count: nLeft };
+  const right = { refs: chunks.uint32(nRight), boxes: chunks.float64(6 * nRight), count: nRight };
   let l = 0, r = 0;
   for (let i = 0; i < count; i++) {
     const side = classify(boxes[6 * i + axis], boxes[6 * i + 3 + axis], split, planarLeft);
