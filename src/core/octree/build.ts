@@ -24,6 +24,7 @@ import { requireFinite, requireInteger } from '../errors';
 import { validateMesh } from '../geometry/validate';
 import { meshBounds, triangleBounds } from '../geometry/mesh';
 import { triangleTouchesBox } from './triBoxOverlap';
+import { Chunks } from '../chunks';
 
 export interface OctreeOptions {
   /** Deepest level (the root is 0); default 10, at most 20. */
@@ -85,6 +86,8 @@ export function buildOctree(mesh: TriangleMesh, options: OctreeOptions = {}): Oc
   let queue: Pending[] = [{ node: 0, depth: 0, x: bounds.min[0], y: bounds.min[1], z: bounds.min[2], size: bounds.max[0] - bounds.min[0], tris: all }];
   let pendingRefs = n;
   const counts = new Uint32Array(8);
+  // Each node's masks and child lists are pieces of shared chunks (a fresh typed array a node is slow in V8: see chunks.ts).
+  const chunks = new Chunks();
   while (queue.length) {
     const next: Pending[] = [];
     for (const p of queue) {
@@ -93,11 +96,11 @@ export function buildOctree(mesh: TriangleMesh, options: OctreeOptions = {}): Oc
       const half = p.size / 2;
       let split = p.tris.length > leafSize && p.depth < maxDepth;
       // The children each triangle touches (bit c: child c), computed once for counting and filling.
-      let masks = new Uint8Array(0);
+      let masks: Uint8Array = new Uint8Array(0);
       if (split) {
         // Count first: if every child would get every triangle, splitting only multiplies references.
         counts.fill(0);
-        masks = new Uint8Array(p.tris.length);
+        masks = chunks.uint8(p.tris.length);
         for (let i = 0; i < p.tris.length; i++) {
           const mask = (masks[i] = childMask(mesh, boxes, p.tris[i], p, half, eps));
           for (let c = 0; c < 8; c++) if (mask & (1 << c)) counts[c]++;
@@ -117,7 +120,7 @@ export function buildOctree(mesh: TriangleMesh, options: OctreeOptions = {}): Oc
       if (2 * nodeCount > nodes.length) nodes = grow(nodes, 2 * nodeCount);
       nodes[2 * p.node] = first;
       nodes[2 * p.node + 1] = 0;
-      const lists = Array.from(counts, (c) => new Uint32Array(c));
+      const lists = Array.from(counts, (c) => chunks.uint32(c));
       counts.fill(0);
       for (let i = 0; i < p.tris.length; i++) {
         for (let c = 0; c < 8; c++) if (masks[i] & (1 << c)) lists[c][counts[c]++] = p.tris[i];
