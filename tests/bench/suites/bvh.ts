@@ -209,13 +209,14 @@ export const bvhSuite: BenchSuite = {
       for (const binAxes of ['all', 'longest'] as const) {
         for (const leafSize of [4, 8]) {
           releaseBuildScratch();
+          const options: BvhOptions = { builder: 'binned', bins: 16, binAxes, leafSize };
           let t0 = performance.now();
-          let tree = new BVH(big.mesh, { builder: 'binned', bins: 16, binAxes, leafSize });
+          const first = new BVH(big.mesh, options);
           const ms = performance.now() - t0;
           t0 = performance.now();
-          tree = new BVH(big.mesh, { builder: 'binned', bins: 16, binAxes, leafSize });
+          const t = new BVH(big.mesh, options); // the rebuild, reusing the scratch memory
           const rebuildMs = performance.now() - t0;
-          const t = tree;
+          blackhole.value += first.nodes.nodeCount;
           ourRate(t, strided(tradePrimary, 10_000));
           const primary = ourRate(t, tradePrimary), random = ourRate(t, tradeRandom);
           const st = t.stats();
