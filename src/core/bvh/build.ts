@@ -231,7 +231,7 @@ function scratchBuffer(current: ArrayBuffer, bytes: number): ArrayBuffer {
 }
 
 /** Six numbers a primitive, in the build's scratch memory: valid until the next build. */
-export function scratchBoxes(precision: BvhPrecision, count: number): Float32Array | Float64Array {
+function scratchBoxes(precision: BvhPrecision, count: number): Float32Array | Float64Array {
   const bytes = 6 * count * (precision === 'float32' ? 4 : 8);
   scratchBoxBuffer = scratchBuffer(scratchBoxBuffer, bytes);
   return precision === 'float32' ? new Float32Array(scratchBoxBuffer, 0, 6 * count) : new Float64Array(scratchBoxBuffer, 0, 6 * count);

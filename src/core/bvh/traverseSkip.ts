@@ -11,7 +11,7 @@
 import type { Hit, Ray } from '../types';
 import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, boxEntry } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangleAt } from '../geometry/triangle';
+import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
 import { LEAF_FLAG } from './layout';
 import type { BvhMeshData } from './bvh';
 import type { TraversalCounters } from './traverseStack';
@@ -37,7 +37,7 @@ export function traverseSkip(
   bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhSkipEvent>, counters?: TraversalCounters, out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { nodes, positions, leafIndices: li } = bvh;
+  const { nodes, positions, leafIndices } = bvh;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
   // The ray in locals for the whole walk (the box test's inputs).
   const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz, nx = r.nearX, ny = r.nearY, nz = r.nearZ;
@@ -63,7 +63,7 @@ export function traverseSkip(
     }
     const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
     for (let i = first; i < end; i++) {
-      const hit = intersectTriangleAt(r, positions, 3 * li[3 * i], 3 * li[3 * i + 1], 3 * li[3 * i + 2], tMin, tClosest, scratchHit);
+      const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
       tested++;
       trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
       if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {

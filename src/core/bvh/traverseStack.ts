@@ -13,12 +13,12 @@
  *
  * Nothing is allocated per node or per ray: the ray is prepared into one
  * scratch object, the stack is the BVH's own, and with `out` the hit is
- * written into the caller's object (a tracer fills millions of pixels).
+ * written into the caller's object.
  */
 import type { Hit, Ray } from '../types';
 import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, boxEntry } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangleAt } from '../geometry/triangle';
+import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
 import { LEAF_FLAG } from './layout';
 import type { BvhMeshData } from './bvh';
 
@@ -54,7 +54,7 @@ export function traverseStack(
   bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhStackEvent>, counters?: TraversalCounters, out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { nodes, positions, leafIndices: li, stack } = bvh;
+  const { nodes, positions, leafIndices, stack } = bvh;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
   if (stackT.length < stack.length) stackT = new Float64Array(stack.length);
   const tStack = stackT;
@@ -91,7 +91,7 @@ export function traverseStack(
       // Leaf: test its triangles, keeping the closest (ties to the lower index).
       const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
       for (let i = first; i < end; i++) {
-        const hit = intersectTriangleAt(r, positions, 3 * li[3 * i], 3 * li[3 * i + 1], 3 * li[3 * i + 2], tMin, tClosest, scratchHit);
+        const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
         tested++;
         trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
         if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {

@@ -28,7 +28,7 @@ export interface PreparedRay {
 }
 
 export function emptyPreparedRay(): PreparedRay {
-  return { ox: 0, oy: 0, oz: 0, dx: 0, dy: 0, dz: 1, invDx: Infinity, invDy: Infinity, invDz: 1, tMin: 0, tMax: Infinity, kx: 0, ky: 1, kz: 2, sx: 0, sy: 0, sz: 1, okx: 0, oky: 0, okz: 0, nearX: 3, nearY: 4, nearZ: 0 };
+  return { ox: 0, oy: 0, oz: 0, dx: 0, dy: 0, dz: 1, invDx: Infinity, invDy: Infinity, invDz: 1, tMin: 0, tMax: Infinity, kx: 0, ky: 1, kz: 2, sx: 0, sy: 0, sz: 1, okx: 0, oky: 0, okz: 0, nearX: 0, nearY: 1, nearZ: 2 };
 }
 
 /** Validates `ray` and fills `out` (a fresh object if none is given). */
