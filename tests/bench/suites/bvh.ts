@@ -186,7 +186,7 @@ export const bvhSuite: BenchSuite = {
     const tradePrimary = strided(primaryRays(bigBounds, side, side), quick ? 20_000 : 200_000);
     const tradeRandom = randomRays(bigBounds, quick ? 20_000 : 200_000, 11);
     const trade: BenchTable = {
-      title: `Build time vs SAH cost vs first-hit speed on ${big.name} (binned SAH, 16 bins; ${tradePrimary.count} primary, ${tradeRandom.count} random rays)`,
+      title: `Build time vs SAH cost vs first-hit speed on ${big.name} (binned SAH with 16 bins, and LBVH; ${tradePrimary.count} primary, ${tradeRandom.count} random rays)`,
       columns: ['tree', 'first build ms', 'rebuild ms', 'SAH cost', 'nodes', 'primary Mrays/s', 'random Mrays/s', 'build speed vs theirs (first / rebuild)', 'primary vs theirs', 'random vs theirs'],
       rows: [],
       notes: ['ours: first build after releasing the scratch memory, then one rebuild; theirs: best of 2. Every ratio is ours against theirs in this run (build: theirs ms / ours ms)'],
@@ -206,23 +206,26 @@ export const bvhSuite: BenchSuite = {
       const theirPrimary = rate(tradePrimary), theirRandom = rate(tradeRandom);
       const theirNodes = (their as unknown as { _roots: ArrayBuffer[] })._roots[0].byteLength / 32;
       trade.rows.push(['three-mesh-bvh SAH, leaves <= 10', theirsMs, theirsMs, theirSahCost(their), theirNodes, theirPrimary, theirRandom, '1.00x', '1.00x', '1.00x']);
+      // The binned builder's knobs, then LBVH (no SAH at all): the fastest build there is, and its price in tree quality.
+      const configs: [string, BvhOptions][] = [];
       for (const binAxes of ['all', 'longest'] as const) {
-        for (const leafSize of [4, 8]) {
-          releaseBuildScratch();
-          const options: BvhOptions = { builder: 'binned', bins: 16, binAxes, leafSize };
-          let t0 = performance.now();
-          const first = new BVH(big.mesh, options);
-          const ms = performance.now() - t0;
-          t0 = performance.now();
-          const t = new BVH(big.mesh, options); // the rebuild, reusing the scratch memory
-          const rebuildMs = performance.now() - t0;
-          blackhole.value += first.nodes.nodeCount;
-          ourRate(t, strided(tradePrimary, 10_000));
-          const primary = ourRate(t, tradePrimary), random = ourRate(t, tradeRandom);
-          const st = t.stats();
-          trade.rows.push([`ours, binAxes ${binAxes}, leaves <= ${leafSize}`, ms, rebuildMs, st.sahCost, st.nodes, primary, random,
-            `${(theirsMs / ms).toFixed(2)}x / ${(theirsMs / rebuildMs).toFixed(2)}x`, `${(primary / theirPrimary).toFixed(2)}x`, `${(random / theirRandom).toFixed(2)}x`]);
-        }
+        for (const leafSize of [4, 8]) configs.push([`ours, binAxes ${binAxes}, leaves <= ${leafSize}`, { builder: 'binned', bins: 16, binAxes, leafSize }]);
+      }
+      for (const leafSize of [4, 8]) configs.push([`ours, LBVH (Morton order, no SAH), leaves <= ${leafSize}`, { builder: 'lbvh', leafSize }]);
+      for (const [label, options] of configs) {
+        releaseBuildScratch();
+        let t0 = performance.now();
+        const first = new BVH(big.mesh, options);
+        const ms = performance.now() - t0;
+        t0 = performance.now();
+        const t = new BVH(big.mesh, options); // the rebuild, reusing the scratch memory
+        const rebuildMs = performance.now() - t0;
+        blackhole.value += first.nodes.nodeCount;
+        ourRate(t, strided(tradePrimary, 10_000));
+        const primary = ourRate(t, tradePrimary), random = ourRate(t, tradeRandom);
+        const st = t.stats();
+        trade.rows.push([label, ms, rebuildMs, st.sahCost, st.nodes, primary, random,
+          `${(theirsMs / ms).toFixed(2)}x / ${(theirsMs / rebuildMs).toFixed(2)}x`, `${(primary / theirPrimary).toFixed(2)}x`, `${(random / theirRandom).toFixed(2)}x`]);
       }
     }
 
