@@ -17,6 +17,8 @@ import { meshBounds } from '../../../src/core/geometry/mesh';
 import { BVH, type BvhOptions } from '../../../src/core/bvh/bvh';
 import { releaseBuildScratch } from '../../../src/core/bvh/build';
 import { traverseStack } from '../../../src/core/bvh/traverseStack';
+import { boxEntry, emptyPreparedRay, prepareRay } from '../../../src/core/geometry/ray';
+import { emptyTriangleHit, intersectTriangle } from '../../../src/core/geometry/triangle';
 import { buildSphereTree, sphereTreeTightness, traverseSphereTree } from '../../../src/core/bvh/sphereTree';
 import type { Hit, Ray, TriangleMesh } from '../../../src/core/types';
 
@@ -102,6 +104,63 @@ function strided(rays: RaySet, count: number): RaySet {
   const data = new Float64Array(6 * n);
   for (let i = 0; i < n; i++) data.set(rays.data.subarray(6 * Math.floor(i * step), 6 * Math.floor(i * step) + 6), 6 * i);
   return { count: n, data };
+}
+
+/**
+ * Where a ray's time goes, on a mesh small enough that its whole tree stays
+ * in the caches: the whole walk, the ray's setup alone, one triangle test,
+ * and one box test run over every node in a plain loop (no walk deciding
+ * what to load next). The walk's time less its setup and triangles, divided
+ * by its box tests, against the plain loop's box: the price of the walk's
+ * control flow.
+ */
+function rayAnatomy(quick: boolean): BenchTable {
+  const mesh = torusKnot(2_000);
+  const bvh = new BVH(mesh);
+  const bounds = meshBounds(mesh);
+  const table: BenchTable = {
+    title: `Where a ray's time goes: TorusKnot 2k (${bvh.nodes.nodeCount} nodes, ${bvh.stats().bytes} bytes, all in cache), ordered stack walk`,
+    columns: ['rays', 'boxes / ray', 'triangles / ray', 'walk ns / ray', 'setup ns / ray', 'triangle ns', 'box ns in the walk', 'box ns in a plain loop'],
+    rows: [],
+    notes: ['setup = reading, validating and preparing the ray; box ns in the walk = (walk - setup - triangles x triangle ns) / boxes; the plain loop tests every node\'s box for each ray, in node order'],
+  };
+  const count = quick ? 5_000 : 50_000;
+  const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
+  const out: Hit = { t: 0, triangle: 0, u: 0, v: 0 };
+  const prepared = emptyPreparedRay(), triHit = emptyTriangleHit();
+  const { bounds: b, nodeCount, floatStride } = bvh.nodes;
+  const triangleCount = mesh.indices.length / 3;
+  for (const [name, rays] of [['primary', strided(primaryRays(bounds, 300, 300), count)], ['random', randomRays(bounds, count)]] as const) {
+    const counters = { nodesVisited: 0, trianglesTested: 0 };
+    for (let i = 0; i < rays.count; i++) traverseStack(bvh, rayAt(rays, i, ray), false, undefined, counters);
+    const perRay = (ms: number) => (ms * 1e6) / rays.count;
+    const walk = perRay(timeIt(() => { for (let i = 0; i < rays.count; i++) bvh.intersect(rayAt(rays, i, ray), out); }));
+    const setup = perRay(timeIt(() => { let s = 0; for (let i = 0; i < rays.count; i++) s += prepareRay(rayAt(rays, i, ray), prepared).invDx; blackhole.value += s; }));
+    // Eight triangles a ray, spread over the mesh, in the walk's leaf order.
+    const eight = perRay(timeIt(() => {
+      let s = 0;
+      for (let i = 0; i < rays.count; i++) {
+        const r = prepareRay(rayAt(rays, i, ray), prepared);
+        for (let k = 0; k < 8; k++) if (intersectTriangle(r, bvh.positions, bvh.leafIndices, (i * 7 + k * 131) % triangleCount, 0, Infinity, triHit)) s++;
+      }
+      blackhole.value += s;
+    }));
+    const triangle = (eight - setup) / 8;
+    const sweepRays = strided(rays, quick ? 500 : 5_000);
+    const plain = timeIt(() => {
+      let s = 0;
+      for (let i = 0; i < sweepRays.count; i++) {
+        const r = prepareRay(rayAt(sweepRays, i, ray), prepared);
+        for (let n = 0; n < nodeCount; n++) {
+          if (boxEntry(b, n * floatStride, r.ox, r.oy, r.oz, r.invDx, r.invDy, r.invDz, r.nearX, r.nearY, r.nearZ, 0, Infinity) !== Infinity) s++;
+        }
+      }
+      blackhole.value += s;
+    }) * 1e6 / (sweepRays.count * nodeCount);
+    const boxes = counters.nodesVisited / rays.count, triangles = counters.trianglesTested / rays.count;
+    table.rows.push([name, boxes, triangles, walk, setup, triangle, (walk - setup - triangles * triangle) / boxes, plain]);
+  }
+  return table;
 }
 
 export const bvhSuite: BenchSuite = {
@@ -269,6 +328,6 @@ export const bvhSuite: BenchSuite = {
         ['spheres', tight.sphereArea, tight.sphereVolume, sphereCount.nodesVisited / few.count, sphereCount.trianglesTested / few.count, few.count / sphereMs / 1000],
       ],
     };
-    return [versus, build, trade, table, spheres];
+    return [versus, build, trade, table, spheres, rayAnatomy(quick)];
   },
 };
