@@ -1,5 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { canvasSignature, closeBrowser, litPixels, open } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, rayOriginHandle } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -115,19 +115,7 @@ describe('the BVH page', () => {
     const stackSignature = await canvasSignature(page, '[data-testid="bvh-col-stack"] canvas.view2d');
     const selector = '[data-testid="bvh-col-skip"] canvas.view2d';
     const box = (await page.locator(selector).boundingBox())!;
-    const origin = await page.evaluate((sel) => {
-      const c = document.querySelector(sel) as HTMLCanvasElement;
-      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-      const red = (x: number, y: number) => { const i = 4 * (y * c.width + x); return d[i] === 255 && d[i + 1] === 107 && d[i + 2] === 107; };
-      // The origin handle is a filled disc: a 7 x 7 block of red pixels (the ray line is only 2 px wide).
-      const r = Math.round(3 * devicePixelRatio);
-      for (let y = r; y < c.height - r; y++) for (let x = r; x < c.width - r; x++) {
-        let all = true;
-        for (let dy = -r; dy <= r && all; dy++) for (let dx = -r; dx <= r && all; dx++) all = red(x + dx, y + dy);
-        if (all) return [x / devicePixelRatio, y / devicePixelRatio];
-      }
-      return null;
-    }, selector);
+    const origin = await rayOriginHandle(page, selector);
     expect(origin).not.toBeNull();
     await page.mouse.move(box.x + origin![0] + 3, box.y + origin![1] + 3);
     await page.mouse.down();

@@ -1,6 +1,6 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { canvasSignature, closeBrowser, litPixels, open } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, rayOriginHandle } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -66,19 +66,7 @@ describe('the regular-grid page', () => {
     const before = JSON.stringify(await state(page));
     const signature = await canvasSignature(page, 'canvas.view2d');
     const box = (await page.locator('canvas.view2d').boundingBox())!;
-    const origin = await page.evaluate(() => {
-      const c = document.querySelector('canvas.view2d') as HTMLCanvasElement;
-      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-      const red = (x: number, y: number) => { const i = 4 * (y * c.width + x); return d[i] === 255 && d[i + 1] === 107 && d[i + 2] === 107; };
-      // The origin handle is a filled disc: a 7 x 7 block of red pixels (the ray line is only 2 px wide).
-      const r = Math.round(3 * devicePixelRatio);
-      for (let y = r; y < c.height - r; y++) for (let x = r; x < c.width - r; x++) {
-        let all = true;
-        for (let dy = -r; dy <= r && all; dy++) for (let dx = -r; dx <= r && all; dx++) all = red(x + dx, y + dy);
-        if (all) return [x / devicePixelRatio, y / devicePixelRatio];
-      }
-      return null;
-    });
+    const origin = await rayOriginHandle(page);
     expect(origin).not.toBeNull();
     await page.mouse.move(box.x + origin![0], box.y + origin![1]);
     await page.mouse.down();

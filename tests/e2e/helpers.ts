@@ -64,3 +64,23 @@ export async function litPixels(page: Page, selector: string): Promise<number> {
 export async function canvasSignature(page: Page, selector: string): Promise<string> {
   return page.evaluate((sel) => (document.querySelector(sel) as HTMLCanvasElement).toDataURL(), selector);
 }
+
+/**
+ * Where the ray's origin handle is drawn on a 2D canvas, in CSS pixels from its
+ * top left, or null: the handle is a filled red disc (#ff6b6b), found as the first
+ * 7 x 7 block of that red (the ray line itself is only 2 px wide).
+ */
+export async function rayOriginHandle(page: Page, selector = 'canvas.view2d'): Promise<[number, number] | null> {
+  return page.evaluate((sel) => {
+    const c = document.querySelector(sel) as HTMLCanvasElement;
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const red = (x: number, y: number) => { const i = 4 * (y * c.width + x); return d[i] === 255 && d[i + 1] === 107 && d[i + 2] === 107; };
+    const r = Math.round(3 * devicePixelRatio);
+    for (let y = r; y < c.height - r; y++) for (let x = r; x < c.width - r; x++) {
+      let all = true;
+      for (let dy = -r; dy <= r && all; dy++) for (let dx = -r; dx <= r && all; dx++) all = red(x + dx, y + dy);
+      if (all) return [x / devicePixelRatio, y / devicePixelRatio] as [number, number];
+    }
+    return null;
+  }, selector);
+}
