@@ -71,6 +71,18 @@ export function prepareRay(ray: Ray, out: PreparedRay = emptyPreparedRay()): Pre
  * would otherwise miss by one ulp.
  */
 export const SLAB_FAR_SCALE = 1 + 2 * ((3 * Number.EPSILON / 2) / (1 - 3 * Number.EPSILON / 2));
+/** The same slack for a far bound below zero (a ray with tMin < 0): widening moves it up, towards zero. */
+export const SLAB_FAR_SHRINK = 2 - SLAB_FAR_SCALE;
+
+/**
+ * Widens a slab far bound by its rounding slack, away from the near bound: a
+ * positive bound is scaled up, a negative one (behind the origin) scaled
+ * towards zero. Scaling a negative bound up would shrink the interval and lose
+ * the hits behind the origin that tMin < 0 asks for.
+ */
+export function widenFar(far: number): number {
+  return far >= 0 ? far * SLAB_FAR_SCALE : far * SLAB_FAR_SHRINK;
+}
 
 /**
  * The slab test of a prepared ray against the box [minX..maxX] x ... on the
@@ -93,15 +105,18 @@ export function slabEntry(
   let near = r.invDx >= 0 ? (minX - r.ox) * r.invDx : (maxX - r.ox) * r.invDx;
   let far = r.invDx >= 0 ? (maxX - r.ox) * r.invDx : (minX - r.ox) * r.invDx;
   if (near > tMin) tMin = near;
-  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  far = widenFar(far);
+  if (far < tMax) tMax = far;
   near = r.invDy >= 0 ? (minY - r.oy) * r.invDy : (maxY - r.oy) * r.invDy;
   far = r.invDy >= 0 ? (maxY - r.oy) * r.invDy : (minY - r.oy) * r.invDy;
   if (near > tMin) tMin = near;
-  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  far = widenFar(far);
+  if (far < tMax) tMax = far;
   near = r.invDz >= 0 ? (minZ - r.oz) * r.invDz : (maxZ - r.oz) * r.invDz;
   far = r.invDz >= 0 ? (maxZ - r.oz) * r.invDz : (minZ - r.oz) * r.invDz;
   if (near > tMin) tMin = near;
-  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  far = widenFar(far);
+  if (far < tMax) tMax = far;
   return tMin <= tMax ? tMin : Infinity;
 }
 
@@ -121,15 +136,18 @@ export function slabExit(
   let near = r.invDx >= 0 ? (minX - r.ox) * r.invDx : (maxX - r.ox) * r.invDx;
   let far = r.invDx >= 0 ? (maxX - r.ox) * r.invDx : (minX - r.ox) * r.invDx;
   if (near > tMin) tMin = near;
-  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  far = widenFar(far);
+  if (far < tMax) tMax = far;
   near = r.invDy >= 0 ? (minY - r.oy) * r.invDy : (maxY - r.oy) * r.invDy;
   far = r.invDy >= 0 ? (maxY - r.oy) * r.invDy : (minY - r.oy) * r.invDy;
   if (near > tMin) tMin = near;
-  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  far = widenFar(far);
+  if (far < tMax) tMax = far;
   near = r.invDz >= 0 ? (minZ - r.oz) * r.invDz : (maxZ - r.oz) * r.invDz;
   far = r.invDz >= 0 ? (maxZ - r.oz) * r.invDz : (minZ - r.oz) * r.invDz;
   if (near > tMin) tMin = near;
-  if (far * SLAB_FAR_SCALE < tMax) tMax = far * SLAB_FAR_SCALE;
+  far = widenFar(far);
+  if (far < tMax) tMax = far;
   return tMin <= tMax ? tMax : -Infinity;
 }
 
@@ -156,8 +174,8 @@ export function boxEntry(
   near = (bounds[f + nearZ] - oz) * invDz; far = (bounds[f + 7 - nearZ] - oz) * invDz;
   if (near > tMin) tMin = near;
   if (far < exit) exit = far;
-  // One multiplication instead of three: scaling by a positive number keeps the order of the fars.
-  exit *= SLAB_FAR_SCALE;
+  // One widening instead of three: widening keeps the order of the fars.
+  exit = exit >= 0 ? exit * SLAB_FAR_SCALE : exit * SLAB_FAR_SHRINK;
   if (tMax < exit) exit = tMax;
   return tMin <= exit ? tMin : Infinity;
 }
