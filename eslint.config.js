@@ -1,8 +1,12 @@
 // ESLint flat config: typescript-eslint's recommended rules over src, tests, bench.
-// One architectural rule is enforced here: src/core never imports the DOM layer,
-// three.js or the views/app layers, so it keeps running in Node and in workers.
+// The architecture is enforced here: src/core never imports the DOM, three.js, the
+// views, the app or src/scenes, so it keeps running in Node and in workers; views
+// never import the app; one structure's views never import another's (the
+// layers/imports rule, tests/tools/eslint-layers.js). src/core is also compiled
+// without the DOM library (src/core/tsconfig.json).
 import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
+import layers from './tests/tools/eslint-layers.js';
 
 export default tseslint.config(
   { ignores: ['dist/', 'node_modules/', 'coverage/', 'test-results/'] },
@@ -17,7 +21,9 @@ export default tseslint.config(
         clearTimeout: 'readonly', setInterval: 'readonly', clearInterval: 'readonly',
       },
     },
+    plugins: { layers },
     rules: {
+      'layers/imports': 'error',
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
       'no-constant-condition': ['error', { checkLoops: false }],
     },
@@ -28,10 +34,10 @@ export default tseslint.config(
       'no-restricted-imports': ['error', {
         patterns: [
           { group: ['three', 'three/*'], message: 'src/core stays free of three.js (see docs/architecture.md).' },
-          { group: ['**/views/**', '**/app/**', '../../views/*', '../../app/*'], message: 'Imports run only downwards: core never imports views or app.' },
         ],
       }],
-      'no-restricted-globals': ['error', 'window', 'document', 'localStorage', 'HTMLElement'],
+      'no-restricted-globals': ['error', 'window', 'document', 'localStorage', 'HTMLElement', 'requestAnimationFrame',
+        'cancelAnimationFrame', 'navigator', 'location', 'Worker', 'HTMLCanvasElement', 'CanvasRenderingContext2D'],
     },
   },
 );

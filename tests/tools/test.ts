@@ -2,7 +2,8 @@
  * `npm test`: every check in one command — the type check, the linter, and
  * Vitest (unit, property, extreme and e2e tests). It prints a last line
  * "N passed, M failed" summed over all of them and exits non-zero on any failure.
- * The type check and the linter count as one check each.
+ * The two type checks (the whole project, and src/core alone without the DOM)
+ * and the linter count as one check each.
  */
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync } from 'node:fs';
@@ -23,6 +24,10 @@ const bin = (tool: string) => `node_modules/.bin/${tool}`;
 
 const tsc = run('typecheck', bin('tsc'), ['--noEmit', '-p', '.']);
 results.push({ name: 'typecheck', passed: tsc === 0 ? 1 : 0, failed: tsc === 0 ? 0 : 1, skipped: 0 });
+
+// The core alone, without the DOM library: a DOM global in src/core fails here.
+const tscCore = run('typecheck core', bin('tsc'), ['--noEmit', '-p', 'src/core']);
+results.push({ name: 'typecheck core', passed: tscCore === 0 ? 1 : 0, failed: tscCore === 0 ? 0 : 1, skipped: 0 });
 
 const lint = run('lint', bin('eslint'), ['.']);
 results.push({ name: 'lint', passed: lint === 0 ? 1 : 0, failed: lint === 0 ? 0 : 1, skipped: 0 });
