@@ -25,9 +25,9 @@ import { StackPanel } from '../panels/stack-panel';
 import { Stepper } from '../panels/stepper';
 import { TreeDiagram, type DiagramNode, type NodeMark } from '../panels/tree-diagram';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
-import { drawRay, rayDrag } from '../kdtree/draw2d';
-import { mesh, type MeshName } from '../kdtree/scenes';
-import { boxEdges, meshObject } from '../kdtree/three-parts';
+import { drawRay, rayDrag } from '../base/ray2d';
+import { mesh, type MeshName } from '../base/meshes';
+import { boxEdges, meshObject } from '../base/three-parts';
 
 export const bihTraversalWidget = defineWidget({
   name: 'bih-traversal',
@@ -193,7 +193,7 @@ class BihTraversalWidget implements Widget {
 
   private rerecord(step: number): void {
     try {
-      const run = (trace: (e: BihTraverseEvent) => void) => (this.is3d ? this.bih3!.intersect(this.ray, trace) : this.bih2!.intersect(this.ray, trace));
+      const run = (trace: (e: BihTraverseEvent) => void) => (this.is3d ? this.bih3!.intersectTraced(this.ray, trace) : this.bih2!.intersect(this.ray, trace));
       this.events = record<BihTraverseEvent, unknown>(run).events;
       this.error.textContent = '';
     } catch (error) {

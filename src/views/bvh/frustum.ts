@@ -22,7 +22,7 @@ import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { decodeBvh, depthColor, type BvhViewNode } from './model';
 import { mesh, meshBvh, wallScene, type WallScene } from './scenes';
-import { boxEdges, meshObject } from '../kdtree/three-parts';
+import { boxEdges, meshObject } from '../base/three-parts';
 
 export const bvhFrustumWidget = defineWidget({
   name: 'bvh-frustum',

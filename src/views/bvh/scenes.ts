@@ -2,7 +2,7 @@
 import { BVH, type BvhBuilder } from '../../core/bvh';
 import { randomSegments2, type Segment2 } from '../../core/scenes/scenes2d';
 import { extrudeWalls } from './model';
-import { mesh, type MeshName } from '../kdtree/scenes';
+import { mesh, type MeshName } from '../base/meshes';
 
 export interface WallScene {
   walls: Segment2[];

@@ -32,7 +32,7 @@ import { decodeBvh, depthColor, diagramNodes, type BvhViewNode } from './model';
 import { NodeStrip } from './strip';
 import { meshBvh, mesh, wallScene, type MeshName, type WallScene } from './scenes';
 import { comparisonLine, eventCaption, fmt, trackState, type TrackKind, type TrackState, type TraversalEvent } from './tracks';
-import { boxEdges, meshObject } from '../kdtree/three-parts';
+import { boxEdges, meshObject } from '../base/three-parts';
 
 const MODES = ['both', 'stack', 'skip'];
 /** The colour of each walk in the dual layout (the skip walk keeps the single mode's orange). */

@@ -12,7 +12,7 @@ import { Canvas2D } from '../base/canvas2d';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
-import { fillRect, label } from './draw';
+import { fillRect, label } from '../base/draw2d';
 
 export const gridPrecisionWidget = defineWidget({
   name: 'grid-precision',

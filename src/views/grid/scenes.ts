@@ -6,7 +6,6 @@
  */
 import type { Ray, TriangleMesh, Vec3 } from '../../core/types';
 import type { Vec2 } from '../../core/types';
-import { teapot, torusKnot } from '../../scenes/meshes';
 
 export interface Wall2 { a: Vec2; b: Vec2 }
 
@@ -37,19 +36,7 @@ export function wallMesh(walls: Wall2[] = GRID_WALLS): TriangleMesh {
 
 export const GRID_RAY_2D: Ray = { origin: [-0.18, 0.15, 0], direction: [1, 0.45, 0] };
 
-export type GridMeshName = 'teapot' | 'torus';
-
-const meshes = new Map<string, TriangleMesh>();
-
-/** Small meshes for the 3D view (a few hundred triangles: each test is a step). */
-export function gridMesh(name: GridMeshName): TriangleMesh {
-  let m = meshes.get(name);
-  if (!m) {
-    m = name === 'teapot' ? teapot(2) : torusKnot(600);
-    meshes.set(name, m);
-  }
-  return m;
-}
+export { gridMesh, type GridMeshName } from '../base/meshes';
 
 export function vec(x: number, y: number, z: number): Vec3 {
   return [x, y, z];

@@ -1,11 +1,12 @@
 /** The scenes the kd-tree widgets offer, built from seeded generators (a link reproduces them exactly). */
 import { kdLectureExample, KdScene2, KdTreeAccelerator, type KdBuildOptions, type KdStrategy } from '../../core/kdtree';
 import { randomBoxes2, randomSegments2, type Box2, type Segment2 } from '../../core/scenes/scenes2d';
-import type { Ray, TriangleMesh } from '../../core/types';
-import { stanfordBunny, teapot, torusKnot } from '../../scenes/meshes';
+import type { Ray } from '../../core/types';
+import { mesh, type MeshName } from '../base/meshes';
+
+export { mesh, type MeshName };
 
 export type Scene2Name = 'lecture' | 'boxes' | 'segments';
-export type MeshName = 'torus' | 'teapot' | 'bunny';
 
 export interface Scene2 {
   boxes?: Box2[];
@@ -29,17 +30,6 @@ export function buildScene2(scene: Scene2, options: KdBuildOptions = scene.optio
   return new KdScene2(scene.boxes ? { boxes: scene.boxes } : { segments: scene.segments! }, options);
 }
 
-const meshes = new Map<MeshName, TriangleMesh>();
-
-export function mesh(name: MeshName): TriangleMesh {
-  let m = meshes.get(name);
-  if (!m) {
-    // A few thousand triangles: enough to look real, small enough to rebuild at once on a laptop.
-    m = name === 'torus' ? torusKnot(3000) : name === 'teapot' ? teapot(4) : stanfordBunny();
-    meshes.set(name, m);
-  }
-  return m;
-}
 
 export function buildMesh(name: MeshName, strategy: KdStrategy): KdTreeAccelerator {
   return new KdTreeAccelerator(mesh(name), { strategy });

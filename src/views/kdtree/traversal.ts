@@ -25,7 +25,7 @@ import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { decodeKdTree, depthColor, diagramNodes, type KdViewNode } from './model';
 import { buildMesh, buildScene2, mesh, scene2, type MeshName, type Scene2, type Scene2Name } from './scenes';
 import { drawPrimitives, drawRay, drawRoot, drawSplits, fillCell, rayDrag } from './draw2d';
-import { meshObject, boxEdges } from './three-parts';
+import { meshObject, boxEdges } from '../base/three-parts';
 
 const STRATEGIES = KD_STRATEGIES.filter((s) => s !== 'vvh');
 
@@ -150,7 +150,7 @@ class KdTraversalWidget implements Widget {
 
   private rerecord(step: number): void {
     try {
-      const run = (trace: (e: KdTraversalEvent) => void) => (this.is3d ? this.kd3!.intersect(this.ray, trace) : this.kd2!.intersect(this.ray, trace));
+      const run = (trace: (e: KdTraversalEvent) => void) => (this.is3d ? this.kd3!.intersectTraced(this.ray, trace) : this.kd2!.intersect(this.ray, trace));
       this.events = record<KdTraversalEvent, unknown>(run).events;
       this.error.textContent = '';
     } catch (error) {

@@ -12,8 +12,8 @@ import { el } from '../base/dom';
 import { t } from '../base/i18n';
 import { StatePanel } from '../panels/state-panel';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
-import { drawRay, rayDrag } from '../kdtree/draw2d';
-import { fillRect, fmt, label, line } from '../grid/draw';
+import { drawRay, rayDrag } from '../base/ray2d';
+import { fillRect, fmt, label, line } from '../base/draw2d';
 
 export const quadtreeFiguresWidget = defineWidget({
   name: 'quadtree-figures',

@@ -20,8 +20,8 @@ import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
-import { fillRect, fmt, label, voxel } from '../grid/draw';
-import { boxEdges, meshObject } from '../kdtree/three-parts';
+import { fillRect, fmt, label } from '../base/draw2d';
+import { voxel, boxEdges, meshObject } from '../base/three-parts';
 import { HIZ_HEIGHT, HIZ_WIDTH, hizCamera, hizScene, hizViewProjection } from '../../scenes/hizWall';
 
 export const hizWidget = defineWidget({

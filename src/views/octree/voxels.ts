@@ -11,8 +11,8 @@ import { el, selectField } from '../base/dom';
 import { t } from '../base/i18n';
 import { StatePanel } from '../panels/state-panel';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
-import { mesh, type MeshName } from '../kdtree/scenes';
-import { meshObject } from '../kdtree/three-parts';
+import { mesh, type MeshName } from '../base/meshes';
+import { meshObject } from '../base/three-parts';
 
 export const octreeVoxelsWidget = defineWidget({
   name: 'octree-voxels',

@@ -1,0 +1,57 @@
+/** 2D canvas primitives shared by the structure widgets: world rectangles, lines, labels, number formats, walk colours. */
+import type { Canvas2D } from './canvas2d';
+
+/** A colour along the walk: early cells blue, later ones green-yellow (i of n). */
+export function orderColor(i: number, n: number, alpha = 1): string {
+  const f = n <= 1 ? 0 : i / (n - 1);
+  const hue = 205 - 150 * f;
+  return `hsla(${hue.toFixed(0)}, 80%, 62%, ${alpha})`;
+}
+
+/** A filled world rectangle, optionally outlined. */
+export function fillRect(g: CanvasRenderingContext2D, v: Canvas2D, x0: number, y0: number, x1: number, y1: number, fill: string | null, stroke?: string, width = 2): void {
+  const [ax, ay] = v.toScreen(x0, y0), [bx, by] = v.toScreen(x1, y1);
+  const left = Math.min(ax, bx), top = Math.min(ay, by), w = Math.abs(bx - ax), h = Math.abs(by - ay);
+  if (fill) {
+    g.fillStyle = fill;
+    g.fillRect(left, top, w, h);
+  }
+  if (stroke) {
+    g.strokeStyle = stroke;
+    g.lineWidth = width;
+    g.strokeRect(left, top, w, h);
+  }
+}
+
+/** Text at a world point, centred, with a dark halo so it reads on any fill. */
+export function label(g: CanvasRenderingContext2D, v: Canvas2D, x: number, y: number, text: string, color = '#e6edf3', size = 12): void {
+  const [sx, sy] = v.toScreen(x, y);
+  g.font = `${size}px ui-monospace, monospace`;
+  g.textAlign = 'center';
+  g.textBaseline = 'middle';
+  g.lineWidth = 3;
+  g.strokeStyle = 'rgba(16, 20, 29, 0.85)';
+  g.strokeText(text, sx, sy);
+  g.fillStyle = color;
+  g.fillText(text, sx, sy);
+  g.textAlign = 'start';
+  g.textBaseline = 'alphabetic';
+}
+
+export function line(g: CanvasRenderingContext2D, v: Canvas2D, x0: number, y0: number, x1: number, y1: number, color: string, width = 1, dash: number[] = []): void {
+  const [ax, ay] = v.toScreen(x0, y0), [bx, by] = v.toScreen(x1, y1);
+  g.save();
+  g.strokeStyle = color;
+  g.lineWidth = width;
+  g.setLineDash(dash);
+  g.beginPath(); g.moveTo(ax, ay); g.lineTo(bx, by); g.stroke();
+  g.restore();
+}
+
+/** Number formatting for state panels: 3 decimals, ±∞ spelled out. */
+export function fmt(x: number, digits = 3): string {
+  if (x === Infinity) return '∞';
+  if (x === -Infinity) return '−∞';
+  if (Number.isNaN(x)) return '—';
+  return x.toFixed(digits);
+}
