@@ -10,7 +10,7 @@ describe('accelerators.grid against brute force', () => {
     const options = fc.oneof(
       fc.constant({}),
       fc.record({ lambda: fc.constantFrom(0.5, 2, 16) }),
-      fc.record({ resolution: fc.tuple(fc.integer({ min: 1, max: 12 }), fc.integer({ min: 1, max: 12 }), fc.integer({ min: 1, max: 12 })) }),
+      fc.record({ nx: fc.integer({ min: 1, max: 12 }), ny: fc.integer({ min: 1, max: 12 }), nz: fc.integer({ min: 1, max: 12 }) }),
     );
     agreesWithBrute('grid', options, 150);
   });

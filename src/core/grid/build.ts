@@ -15,25 +15,45 @@
  * `gridBytes` reports exactly those bytes. A triangle goes into every cell
  * its bounding box touches (closed boxes, grown by a few ulps), so a ray that
  * hits it at a point of a cell always finds it in that cell.
+ *
+ * The build counts every array it allocates in `options.maxBytes` (budget.ts)
+ * before allocating it, temporaries included, so a grid too fine for the scene
+ * stops with a RangeError instead of filling memory.
  */
 import type { AABB, TriangleMesh, Vec3 } from '../types';
-import { describe, requireFinite, requireInteger } from '../errors';
+import { describe, requireInteger } from '../errors';
 import { validateMesh } from '../geometry/validate';
 import { meshBounds, triangleBounds } from '../geometry/mesh';
+import { resolveOptions } from '../options';
+import { Budget } from '../budget';
+import { GRID_SCHEMA, MAX_GRID_AXIS } from './schema';
+
+export { MAX_GRID_AXIS } from './schema';
 
 export interface GridOptions {
   /** Cells per triangle: the grid gets about lambda * N cells (default 4). */
   lambda?: number;
-  /** An explicit resolution [nx, ny, nz] (integers >= 1) instead of the lambda rule. */
-  resolution?: Vec3;
+  /** Cells along every axis (an integer from 1 to MAX_GRID_AXIS) instead of the lambda rule. */
+  resolution?: number;
+  /** Cells along x, y, z (integers from 1 to MAX_GRID_AXIS); each one given replaces the rule above on its axis. */
+  nx?: number;
+  ny?: number;
+  nz?: number;
   /** The build throws a RangeError instead of allocating more than this (default 256 MiB). */
   maxBytes?: number;
 }
 
-export const GRID_DEFAULTS = { lambda: 4, maxBytes: 256 * 1024 * 1024 } as const;
+export const GRID_DEFAULTS = { lambda: GRID_SCHEMA.lambda.default, maxBytes: GRID_SCHEMA.maxBytes.default } as const;
 
-/** The largest resolution along one axis: cell indices stay small integers, walks stay finite. */
-export const MAX_GRID_AXIS = 1 << 24;
+/**
+ * The largest scene extent (max - min of the vertices, on any axis) a grid
+ * takes: 2^1020, about 1.1e307. Past it the bounds, cell sizes and the DDA's
+ * t values would overflow float64 (at ±1.6e308, max - min is Infinity). The
+ * registry (accelerators.grid) rescales such scenes by a power of two first.
+ */
+export const MAX_GRID_EXTENT = 2 ** 1020;
+/** The smallest non-zero longest extent: below it, cells per unit length (res / size) would overflow. */
+export const MIN_GRID_EXTENT = 2 ** -960;
 
 export interface GridData {
   /** The box the grid covers (the mesh bounds, flat axes grown so no cell has zero size). */
@@ -48,26 +68,26 @@ export interface GridData {
   triangleCount: number;
 }
 
-export function buildGrid(mesh: TriangleMesh, options: GridOptions = {}): GridData {
+export function buildGrid(mesh: TriangleMesh, options?: GridOptions | Record<string, unknown> | null): GridData {
+  const o = resolveOptions('grid', GRID_SCHEMA, options);
   validateMesh(mesh);
-  const lambda = requireFinite('options.lambda', options.lambda ?? GRID_DEFAULTS.lambda);
-  if (lambda <= 0) throw new RangeError(`options.lambda must be positive, got ${describe(lambda)}`);
-  const maxBytes = requireFinite('options.maxBytes', options.maxBytes ?? GRID_DEFAULTS.maxBytes);
+  const lambda = o.lambda as number;
+  const budget = new Budget('grid', o.maxBytes as number, 'Lower options.lambda (or options.nx, ny, nz)');
   const n = mesh.indices.length / 3;
   const bounds = gridBounds(mesh);
-  const resolution = options.resolution !== undefined
-    ? checkResolution('options.resolution', options.resolution)
-    : chooseResolution(bounds, n, lambda);
-  const cells = resolution[0] * resolution[1] * resolution[2];
-  // The budget is checked before anything large is allocated: first the cells alone, ...
-  if ((cells + 1) * 4 > maxBytes) {
-    throw new RangeError(
-      `grid of ${resolution.join(' x ')} = ${cells} cells needs ${(cells + 1) * 4} bytes of offsets, over options.maxBytes = ${maxBytes}`,
-    );
-  }
+  const r = o.resolution as number | undefined;
+  const resolution: Vec3 = r !== undefined ? [r, r, r] : chooseResolution(bounds, n, lambda);
+  if (o.nx !== undefined) resolution[0] = o.nx as number;
+  if (o.ny !== undefined) resolution[1] = o.ny as number;
+  if (o.nz !== undefined) resolution[2] = o.nz as number;
+  const [nx, ny, nz] = resolution;
+  const cells = nx * ny * nz;
+  // The budget is checked before anything large is allocated: first the boxes and the cells alone, ...
+  budget.take(48 * n, `the bounding boxes of ${n} triangles (48 bytes each)`);
+  budget.take(4 * (cells + 1), `the offsets of ${nx} x ${ny} x ${nz} = ${cells} cells (4 bytes each)`);
   const size = [0, 1, 2].map((a) => bounds.max[a] - bounds.min[a]);
-  const cellSize: Vec3 = [size[0] / resolution[0], size[1] / resolution[1], size[2] / resolution[2]];
-  const k: Vec3 = [resolution[0] / size[0], resolution[1] / size[1], resolution[2] / size[2]];
+  const cellSize: Vec3 = [size[0] / nx, size[1] / ny, size[2] / nz];
+  const k: Vec3 = [nx / size[0], ny / size[1], nz / size[2]];
   const boxes = triangleBounds(mesh);
   const range = new Int32Array(6);
 
@@ -75,12 +95,11 @@ export function buildGrid(mesh: TriangleMesh, options: GridOptions = {}): GridDa
   const cellStart = new Uint32Array(cells + 1);
   let references = 0;
   for (let tri = 0; tri < n; tri++) references += cellRange(boxes, tri, bounds, k, resolution, range);
-  if ((cells + 1 + references) * 4 > maxBytes) {
-    throw new RangeError(
-      `grid of ${resolution.join(' x ')} cells with ${references} references needs ${(cells + 1 + references) * 4} bytes, over options.maxBytes = ${maxBytes}`,
-    );
-  }
-  const [nx, ny] = resolution;
+  // ... then the references and the fill cursors (a temporary copy of the offsets).
+  budget.take(4 * references, `${references} references of triangles in cells (4 bytes each)`);
+  // Offsets are uint32: past 2^32 references they would wrap (only a budget of more than 16 GiB gets here).
+  if (references >= 2 ** 32) throw new RangeError(`the grid would hold ${references} references, past the 2^32 its uint32 offsets can count; lower options.lambda`);
+  budget.take(4 * cells, `the fill cursors of ${cells} cells (a temporary, 4 bytes each)`);
   for (let tri = 0; tri < n; tri++) {
     cellRange(boxes, tri, bounds, k, resolution, range);
     for (let z = range[2]; z <= range[5]; z++)
@@ -144,10 +163,15 @@ export function chooseResolution(bounds: AABB, triangles: number, lambda: number
   return res;
 }
 
-/** The mesh bounds, with every axis grown to a positive size (a flat or empty scene still gets a real box). */
+/**
+ * The mesh bounds, with every axis grown to a positive size (a flat or empty
+ * scene still gets a real box). A scene whose extent passes MAX_GRID_EXTENT is
+ * refused here, before a NaN or Infinity can reach a cell size or a walk.
+ */
 export function gridBounds(mesh: TriangleMesh): AABB {
   const b = meshBounds(mesh);
   if (!(b.min[0] <= b.max[0])) return { min: [0, 0, 0], max: [1, 1, 1] };
+  requireExtent('grid', b);
   const longest = Math.max(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]);
   const pad = longest > 0 ? longest * 1e-6 : Math.max(1e-6, Math.abs(b.min[0]) * 1e-6, Math.abs(b.min[1]) * 1e-6, Math.abs(b.min[2]) * 1e-6);
   const min = b.min.slice() as Vec3, max = b.max.slice() as Vec3;
@@ -155,6 +179,29 @@ export function gridBounds(mesh: TriangleMesh): AABB {
     if (max[a] - min[a] <= longest * 1e-6) { min[a] -= pad; max[a] += pad; }
   }
   return { min, max };
+}
+
+/**
+ * Refuses a scene outside the range where a grid's (or an octree's) numbers
+ * stay finite: an extent on some axis that is not finite or passes 2^1020,
+ * coordinates past 2^1021 (the grown box would overflow), or a longest extent
+ * below 2^-960 that is not zero (cells per unit length would overflow). The
+ * message names the axis, the extent and the supported range.
+ */
+export function requireExtent(structure: string, b: AABB): void {
+  const range = `the ${structure} takes extents from 2^-960 (about 1e-289) to 2^1020 (about 1.1e307) and coordinates within ±2^1021, ` +
+    `where its bounds, cell sizes and t values stay finite; build it through accelerators.${structure}(mesh), which rescales the scene by a power of two`;
+  let longest = 0;
+  for (let a = 0; a < 3; a++) {
+    const extent = b.max[a] - b.min[a];
+    if (!(extent <= MAX_GRID_EXTENT) || !(Math.abs(b.min[a]) <= 2 * MAX_GRID_EXTENT) || !(Math.abs(b.max[a]) <= 2 * MAX_GRID_EXTENT)) {
+      throw new RangeError(`the scene's extent along ${'xyz'[a]} is ${describe(extent)} (from ${describe(b.min[a])} to ${describe(b.max[a])}): ${range}`);
+    }
+    longest = Math.max(longest, extent);
+  }
+  if (longest > 0 && longest < MIN_GRID_EXTENT) {
+    throw new RangeError(`the scene's longest extent is ${describe(longest)}: ${range}`);
+  }
 }
 
 function clampCell(i: number, n: number): number {

@@ -2,7 +2,7 @@
  * The regular grid as a ray accelerator (registered as `accelerators.grid`):
  * build once (build.ts), then answer rays with the DDA walk (traverse.ts).
  */
-import type { Hit, Ray, RayAccelerator, StructureStats, TriangleMesh, Vec3 } from '../types';
+import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh, Vec3 } from '../types';
 import type { Tracer } from '../trace';
 import { buildGrid, cellOf, gridBytes, type GridData, type GridOptions } from './build';
 import { createGridQuery, traverseGrid, type GridQuery, type GridTraversalEvent } from './traverse';
@@ -10,26 +10,35 @@ import { createGridQuery, traverseGrid, type GridQuery, type GridTraversalEvent 
 export class UniformGrid implements RayAccelerator {
   readonly data: GridData;
   readonly mesh: TriangleMesh;
-  /** Milliseconds the build took. */
+  /** Milliseconds the build took (for the panels; tests compare counters, never this). */
   readonly buildMs: number;
   private readonly query: GridQuery;
 
-  /** Options are checked by the build (a wrong type or value throws there). */
-  constructor(mesh: TriangleMesh, options: GridOptions | Record<string, unknown> = {}) {
+  /** Options are checked against GRID_SCHEMA (schema.ts): unknown keys, wrong types and values out of range throw. */
+  constructor(mesh: TriangleMesh, options?: GridOptions | Record<string, unknown> | null) {
     const started = performance.now();
-    this.data = buildGrid(mesh, options as GridOptions);
+    this.data = buildGrid(mesh, options);
     this.buildMs = performance.now() - started;
     this.mesh = mesh;
     this.query = createGridQuery(this.data);
   }
 
-  intersect(ray: Ray, trace?: Tracer<GridTraversalEvent>): Hit | null {
-    return traverseGrid(this.data, this.mesh, ray, this.query, false, trace);
+  /** The nearest hit; with `out`, written into it (no allocation a ray) and returned. */
+  intersect(ray: Ray, out?: Hit): Hit | null {
+    return traverseGrid(this.data, this.mesh, ray, this.query, false, undefined, out);
   }
 
-  occluded(ray: Ray, trace?: Tracer<GridTraversalEvent>): boolean {
-    return traverseGrid(this.data, this.mesh, ray, this.query, true, trace) !== null;
+  occluded(ray: Ray): boolean {
+    return traverseGrid(this.data, this.mesh, ray, this.query, true, undefined, this.shadowHit) !== null;
   }
+
+  /** The nearest hit (anyHit: the first found) with every step of the walk reported to `trace`: for the lab. */
+  intersectTraced(ray: Ray, trace: Tracer<GridTraversalEvent>, anyHit = false): Hit | null {
+    return traverseGrid(this.data, this.mesh, ray, this.query, anyHit, trace);
+  }
+
+  /** Scratch for occluded(): a shadow ray needs only whether, not where. */
+  private readonly shadowHit: Hit = { t: 0, triangle: -1, u: 0, v: 0 };
 
   /** The cell [i, j, k] holding point p (clamped into the grid). */
   cellOf(p: Vec3): Vec3 {
@@ -43,9 +52,14 @@ export class UniformGrid implements RayAccelerator {
     return this.data.refs.subarray(this.data.cellStart[c], this.data.cellStart[c + 1]);
   }
 
-  /** Cells visited and triangles tested since the grid was built (mailboxed tests are not counted). */
-  counters(): { cellsVisited: number; triangleTests: number } {
-    return { cellsVisited: this.query.cellsVisited, triangleTests: this.query.triangleTests };
+  /** Since the build or resetCounters(): cells stepped into, one box a ray (the grid's), triangles tested (mailbox skips not counted). */
+  counters(): QueryCounters {
+    return { ...this.query.counters };
+  }
+
+  resetCounters(): void {
+    const c = this.query.counters;
+    c.nodesVisited = 0; c.boxesTested = 0; c.trianglesTested = 0;
   }
 
   stats(): StructureStats {

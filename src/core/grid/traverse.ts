@@ -10,8 +10,13 @@
  * - Mailboxing (Amanatides & Woo 1987, section 4; Arnaldi et al. 1987): every
  *   triangle remembers the id of the last ray tested against it, so a triangle
  *   in many cells is tested once a ray. Its result is already in `best`.
+ *
+ * The walk is bounded: every step moves one index one cell in a fixed
+ * direction, so a ray crosses at most nx + ny + nz - 2 cells. A walk past
+ * nx + ny + nz cells can only come from a NaN or Infinity in the grid's
+ * numbers, and it stops with a RangeError instead of spinning forever.
  */
-import type { Hit, Ray, TriangleMesh, Vec3 } from '../types';
+import type { Hit, QueryCounters, Ray, TriangleMesh, Vec3 } from '../types';
 import type { Tracer } from '../trace';
 import { emptyPreparedRay, prepareRay, type PreparedRay } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle, type TriangleHit } from '../geometry/triangle';
@@ -40,21 +45,26 @@ export interface GridQuery {
   /** mailbox[tri] = id of the last ray tested against triangle tri. */
   mailbox: Uint32Array;
   rayId: number;
-  /** Counters for the benchmarks and the lab: cells visited and triangle tests. */
-  cellsVisited: number;
-  triangleTests: number;
+  /**
+   * The work of every query (types.ts): nodesVisited = cells stepped into,
+   * boxesTested = one a ray (the grid's box, the only box a grid tests),
+   * trianglesTested = ray/triangle tests run (mailbox skips not counted).
+   */
+  counters: QueryCounters;
 }
 
 export function createGridQuery(grid: GridData): GridQuery {
   return {
     ray: emptyPreparedRay(), dda: emptyDdaState(), hit: emptyTriangleHit(),
-    mailbox: new Uint32Array(grid.triangleCount), rayId: 0, cellsVisited: 0, triangleTests: 0,
+    mailbox: new Uint32Array(grid.triangleCount), rayId: 0,
+    counters: { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 },
   };
 }
 
 /**
  * The nearest hit in [tMin, tMax] (anyHit: the first one found), or null.
- * Ties at equal t go to the lower triangle index, as in brute force.
+ * Ties at equal t go to the lower triangle index, as in brute force. With
+ * `out`, the hit is written into it and returned (no allocation a ray).
  */
 export function traverseGrid(
   grid: GridData,
@@ -63,9 +73,12 @@ export function traverseGrid(
   query: GridQuery,
   anyHit = false,
   trace?: Tracer<GridTraversalEvent>,
+  out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, query.ray);
   const s = query.dda;
+  const work = query.counters;
+  work.boxesTested++;
   if (!ddaStart(s, grid.bounds, grid.resolution, r)) {
     trace?.({ step: 'miss-grid' }); // @step miss-grid
     return null;
@@ -79,11 +92,14 @@ export function traverseGrid(
   const { cellStart, refs } = grid;
   const nx = s.nx, nxy = s.nx * s.ny;
   let bestT = r.tMax, bestTri = -1, bestU = 0, bestV = 0;
+  // The most cells a ray can cross; written so that a NaN resolution fails the test at once.
+  let cellsLeft = s.nx + s.ny + s.nz;
   while (true) {
+    if (!(cellsLeft-- > 0)) throw walkOverrun(s);
     const cell = s.i + nx * s.j + nxy * s.k;
     const start = cellStart[cell], end = cellStart[cell + 1];
     const tExit = ddaExit(s);
-    query.cellsVisited++;
+    work.nodesVisited++;
     trace?.({ step: 'visit-cell', cell: [s.i, s.j, s.k], tEnter: s.tEnter, tExit, tMax: tMaxOf(s), tDelta: tDeltaOf(s), triangles: Array.from(refs.subarray(start, end)) }); // @step visit-cell
     for (let ref = start; ref < end; ref++) {
       const tri = refs[ref];
@@ -92,7 +108,7 @@ export function traverseGrid(
         continue;
       }
       mailbox[tri] = rayId;
-      query.triangleTests++;
+      work.trianglesTested++;
       const found = intersectTriangle(r, positions, indices, tri, r.tMin, bestT, hit);
       trace?.({ step: 'test-triangle', cell: [s.i, s.j, s.k], triangle: tri, hit: found, t: found ? hit.t : Infinity }); // @step test-triangle
       if (found && (hit.t < bestT || bestTri < 0 || tri < bestTri)) {
@@ -114,7 +130,18 @@ export function traverseGrid(
     }
     trace?.({ step: 'step', axis, from: from as Vec3, cell: [s.i, s.j, s.k], tMax: tMaxOf(s), tDelta: tDeltaOf(s) }); // @step step
   }
-  return bestTri < 0 ? null : { t: bestT, triangle: bestTri, u: bestU, v: bestV };
+  if (bestTri < 0) return null;
+  const result = out ?? { t: 0, triangle: 0, u: 0, v: 0 };
+  result.t = bestT; result.triangle = bestTri; result.u = bestU; result.v = bestV;
+  return result;
+}
+
+/** The error of a walk that passed the most cells a ray can cross: the grid's numbers or the ray hold a NaN or Infinity. */
+function walkOverrun(s: DdaState): RangeError {
+  return new RangeError(
+    `the grid walk passed nx + ny + nz = ${s.nx + s.ny + s.nz} cells (${s.nx} x ${s.ny} x ${s.nz}), more than a ray can cross: ` +
+    'the grid\'s bounds or resolution hold a NaN or Infinity (a scene outside the range the grid takes)',
+  );
 }
 
 function tMaxOf(s: DdaState): Vec3 {

@@ -18,13 +18,30 @@
  * Child numbering as in Revelles et al. 2000: x adds 4, y adds 2, z adds 1
  * (the upper half on an axis sets its bit). Node boxes are not stored: the
  * traversal derives them (and their t parameters) from the root cube.
+ *
+ * Two rules keep every build bounded:
+ * - A node is cut only if the cut makes progress: some non-empty child gets
+ *   fewer triangles than the node (the cut separates something), or a single
+ *   child gets them all (a cluster in a corner: the box shrinks, and no
+ *   reference is copied). When two or more children each get every triangle
+ *   and the others nothing, the cut separates nothing and only copies
+ *   references; empty children are no progress. (Counting them as progress,
+ *   a dozen identical triangles were cut down to maxDepth into millions of
+ *   nodes.)
+ * - Everything the build allocates is counted in `options.maxBytes` before it
+ *   is allocated (budget.ts): the nodes and references, and also the queue of
+ *   nodes still to build, their triangle lists and the children masks. The
+ *   queue is kept as flat typed arrays a level (no object or view a node), so
+ *   what is counted is what the heap holds.
  */
 import type { AABB, TriangleMesh } from '../types';
-import { requireFinite, requireInteger } from '../errors';
 import { validateMesh } from '../geometry/validate';
 import { meshBounds, triangleBounds } from '../geometry/mesh';
+import { resolveOptions } from '../options';
+import { Budget } from '../budget';
+import { requireExtent } from '../grid/build';
 import { triangleTouchesBox } from './triBoxOverlap';
-import { Chunks } from '../chunks';
+import { OCTREE_SCHEMA } from './schema';
 
 export interface OctreeOptions {
   /** Deepest level (the root is 0); default 10, at most 20. */
@@ -35,7 +52,9 @@ export interface OctreeOptions {
   maxBytes?: number;
 }
 
-export const OCTREE_DEFAULTS = { maxDepth: 10, leafSize: 8, maxBytes: 256 * 1024 * 1024 } as const;
+export const OCTREE_DEFAULTS = {
+  maxDepth: OCTREE_SCHEMA.maxDepth.default, leafSize: OCTREE_SCHEMA.leafSize.default, maxBytes: OCTREE_SCHEMA.maxBytes.default,
+} as const;
 
 export const LEAF_FLAG = 0x80000000;
 
@@ -64,85 +83,155 @@ export function leafCount(nodes: Uint32Array, node: number): number {
   return (nodes[2 * node + 1] & ~LEAF_FLAG) >>> 0;
 }
 
-export function buildOctree(mesh: TriangleMesh, options: OctreeOptions = {}): OctreeData {
+/**
+ * The nodes of one level still to build, as flat arrays: node p of the level
+ * is tree node `node[p]`, its cube has corner box[4p..4p+2] and side box[4p+3],
+ * and its triangles are tris[start[p] .. start[p+1]).
+ */
+interface Level {
+  count: number;
+  node: Uint32Array;
+  box: Float64Array;
+  start: Uint32Array;
+  tris: Uint32Array;
+}
+
+/** Bytes of a level of `count` nodes holding `refs` triangle references: what the budget counts for it. */
+function levelBytes(count: number, refs: number): number {
+  return 4 * count + 32 * count + 4 * (count + 1) + 4 * refs;
+}
+
+export function buildOctree(mesh: TriangleMesh, options?: OctreeOptions | Record<string, unknown> | null): OctreeData {
+  const o = resolveOptions('octree', OCTREE_SCHEMA, options);
   validateMesh(mesh);
-  const maxDepth = requireInteger('options.maxDepth', options.maxDepth ?? OCTREE_DEFAULTS.maxDepth, 0, 20);
-  const leafSize = requireInteger('options.leafSize', options.leafSize ?? OCTREE_DEFAULTS.leafSize, 0, 1 << 30);
-  const maxBytes = requireFinite('options.maxBytes', options.maxBytes ?? OCTREE_DEFAULTS.maxBytes);
+  const maxDepth = o.maxDepth as number, leafSize = o.leafSize as number;
+  const budget = new Budget('octree', o.maxBytes as number, 'Raise options.leafSize or lower options.maxDepth');
   const n = mesh.indices.length / 3;
   const bounds = rootCube(mesh);
+  budget.take(48 * n, `the bounding boxes of ${n} triangles (48 bytes each)`);
   const boxes = triangleBounds(mesh);
   // Child boxes are grown by a billionth of the root, so that rounding in the
   // traversal's t parameters can only add a triangle to a neighbour, never lose it.
   const eps = (bounds.max[0] - bounds.min[0]) * 1e-9;
 
-  let nodes = new Uint32Array(2 * 64);
-  let refs = new Uint32Array(Math.max(16, n));
+  // The finished tree: grown once a level, to exactly the size the level needs.
+  let nodes = new Uint32Array(2);
+  let refs = new Uint32Array(0);
   let nodeCount = 1, refCount = 0, deepest = 0;
-  // The queue of nodes still to build: node index, depth, box corner and size, triangles.
-  interface Pending { node: number; depth: number; x: number; y: number; z: number; size: number; tris: Uint32Array }
-  const all = new Uint32Array(n);
-  for (let t = 0; t < n; t++) all[t] = t;
-  let queue: Pending[] = [{ node: 0, depth: 0, x: bounds.min[0], y: bounds.min[1], z: bounds.min[2], size: bounds.max[0] - bounds.min[0], tris: all }];
-  let pendingRefs = n;
+  budget.take(8, 'the root node');
+
+  // The first level: the root with every triangle.
+  budget.take(levelBytes(1, n), `the build queue's first level (${n} references)`);
+  let level: Level = { count: 1, node: new Uint32Array(1), box: new Float64Array(4), start: Uint32Array.of(0, n), tris: new Uint32Array(n) };
+  level.box.set([bounds.min[0], bounds.min[1], bounds.min[2], bounds.max[0] - bounds.min[0]]);
+  for (let t = 0; t < n; t++) level.tris[t] = t;
   const counts = new Uint32Array(8);
-  // Each node's masks and child lists are pieces of shared chunks (a fresh typed array a node is slow in V8: see chunks.ts).
-  const chunks = new Chunks();
-  while (queue.length) {
-    const next: Pending[] = [];
-    for (const p of queue) {
-      pendingRefs -= p.tris.length;
-      if (p.depth > deepest) deepest = p.depth;
-      const half = p.size / 2;
-      let split = p.tris.length > leafSize && p.depth < maxDepth;
-      // The children each triangle touches (bit c: child c), computed once for counting and filling.
-      let masks: Uint8Array = new Uint8Array(0);
-      if (split) {
-        // Count first: if every child would get every triangle, splitting only multiplies references.
+
+  for (let depth = 0; level.count > 0; depth++) {
+    deepest = depth;
+    const refsHere = level.tris.length;
+    // Pass 1: for each node that may be cut, the children each triangle touches (bit c: child c),
+    // then whether the cut separates anything. This sizes the next level before it is allocated.
+    budget.take(refsHere + level.count, `the children masks of ${refsHere} references at depth ${depth}`);
+    const masks = new Uint8Array(refsHere);
+    const cut = new Uint8Array(level.count);
+    let cuts = 0, nextNodes = 0, nextRefs = 0, leafRefs = 0;
+    for (let p = 0; p < level.count; p++) {
+      const from = level.start[p], to = level.start[p + 1], count = to - from;
+      if (count > leafSize && depth < maxDepth) {
         counts.fill(0);
-        masks = chunks.uint8(p.tris.length);
-        for (let i = 0; i < p.tris.length; i++) {
-          const mask = (masks[i] = childMask(mesh, boxes, p.tris[i], p, half, eps));
+        const half = level.box[4 * p + 3] / 2;
+        for (let i = from; i < to; i++) {
+          const mask = (masks[i] = childMask(mesh, boxes, level.tris[i], level.box, p, half, eps));
           for (let c = 0; c < 8; c++) if (mask & (1 << c)) counts[c]++;
         }
-        split = counts.some((c) => c < p.tris.length);
+        // The cut is progress if some non-empty child gets fewer triangles than the node (it separates
+        // something), or if one child gets them all (the box shrinks around a cluster, no reference is copied).
+        // Two or more children with all of them separate nothing and only copy references: stop.
+        let separates = false, nonEmpty = 0;
+        for (let c = 0; c < 8; c++) {
+          if (counts[c] > 0) nonEmpty++;
+          if (counts[c] > 0 && counts[c] < count) separates = true;
+        }
+        const progress = separates || nonEmpty === 1;
+        if (progress) {
+          cut[p] = 1; cuts++;
+          nextNodes += nonEmpty;
+          for (let c = 0; c < 8; c++) nextRefs += counts[c];
+          continue;
+        }
       }
-      if (!split) {
-        if (refCount + p.tris.length > refs.length) refs = grow(refs, refCount + p.tris.length);
-        refs.set(p.tris, refCount);
-        nodes[2 * p.node] = refCount;
-        nodes[2 * p.node + 1] = (LEAF_FLAG | p.tris.length) >>> 0;
-        refCount += p.tris.length;
+      leafRefs += count;
+    }
+
+    // The tree grows by eight nodes a cut and by the references of this level's leaves.
+    const grownNodes = nodeCount + 8 * cuts;
+    budget.take(8 * grownNodes, `${grownNodes} nodes (8 bytes each) at depth ${depth + 1}`);
+    nodes = resize(nodes, 2 * grownNodes);
+    budget.give(8 * nodeCount);
+    budget.take(4 * (refCount + leafRefs), `${refCount + leafRefs} leaf references (4 bytes each) at depth ${depth}`);
+    refs = resize(refs, refCount + leafRefs);
+    budget.give(4 * refCount);
+    // The next level of the queue: the non-empty children (an empty child is a leaf at once), with their triangle lists.
+    budget.take(levelBytes(nextNodes, nextRefs), `the build queue's next level (${nextNodes} nodes, ${nextRefs} references at depth ${depth + 1})`);
+    const next: Level = {
+      count: nextNodes, node: new Uint32Array(nextNodes), box: new Float64Array(4 * nextNodes),
+      start: new Uint32Array(nextNodes + 1), tris: new Uint32Array(nextRefs),
+    };
+
+    // Pass 2: leaves take their references; a cut node gets eight consecutive children.
+    let q = 0, fill = 0;
+    for (let p = 0; p < level.count; p++) {
+      const from = level.start[p], to = level.start[p + 1], node = level.node[p];
+      if (!cut[p]) {
+        refs.set(level.tris.subarray(from, to), refCount);
+        nodes[2 * node] = refCount;
+        nodes[2 * node + 1] = (LEAF_FLAG | (to - from)) >>> 0;
+        refCount += to - from;
         continue;
       }
       const first = nodeCount;
       nodeCount += 8;
-      if (2 * nodeCount > nodes.length) nodes = grow(nodes, 2 * nodeCount);
-      nodes[2 * p.node] = first;
-      nodes[2 * p.node + 1] = 0;
-      const lists = Array.from(counts, (c) => chunks.uint32(c));
-      counts.fill(0);
-      for (let i = 0; i < p.tris.length; i++) {
-        for (let c = 0; c < 8; c++) if (masks[i] & (1 << c)) lists[c][counts[c]++] = p.tris[i];
-      }
+      nodes[2 * node] = first;
+      nodes[2 * node + 1] = 0;
+      const x = level.box[4 * p], y = level.box[4 * p + 1], z = level.box[4 * p + 2], half = level.box[4 * p + 3] / 2;
       for (let c = 0; c < 8; c++) {
-        next.push({
-          node: first + c, depth: p.depth + 1,
-          x: p.x + (c & 4 ? half : 0), y: p.y + (c & 2 ? half : 0), z: p.z + (c & 1 ? half : 0),
-          size: half, tris: lists[c],
-        });
-        pendingRefs += lists[c].length;
-      }
-      const bytes = 8 * nodeCount + 4 * (refCount + pendingRefs);
-      if (bytes > maxBytes) {
-        throw new RangeError(
-          `octree needs more than options.maxBytes = ${maxBytes} bytes (${nodeCount} nodes, ${refCount + pendingRefs} references at depth ${p.depth + 1}); lower options.maxDepth or raise options.leafSize`,
-        );
+        const begin = fill, bit = 1 << c;
+        for (let i = from; i < to; i++) if (masks[i] & bit) next.tris[fill++] = level.tris[i];
+        if (fill === begin) {
+          // An empty child: a leaf now (its offset is set at the end), not a node in the queue.
+          nodes[2 * (first + c) + 1] = LEAF_FLAG;
+          continue;
+        }
+        next.node[q] = first + c;
+        next.box[4 * q] = x + (c & 4 ? half : 0);
+        next.box[4 * q + 1] = y + (c & 2 ? half : 0);
+        next.box[4 * q + 2] = z + (c & 1 ? half : 0);
+        next.box[4 * q + 3] = half;
+        next.start[q] = begin;
+        q++;
       }
     }
-    queue = next;
+    next.start[q] = fill;
+    // This level and its masks are done with.
+    budget.give(levelBytes(level.count, refsHere) + refsHere + level.count);
+    level = next;
   }
-  return { bounds, nodes: nodes.slice(0, 2 * nodeCount), nodeCount, refs: refs.slice(0, refCount), triangleCount: n, maxDepth: deepest };
+  // An empty leaf's offset: where the next leaf's references start (leaves read refs in node order, breadth-first).
+  for (let node = 0, offset = 0; node < nodeCount; node++) {
+    if (!isLeaf(nodes, node)) continue;
+    if (leafCount(nodes, node) === 0) nodes[2 * node] = offset;
+    else offset = leafOffset(nodes, node) + leafCount(nodes, node);
+  }
+  return { bounds, nodes, nodeCount, refs, triangleCount: n, maxDepth: deepest };
+}
+
+/** `a` with `length` elements: a copy that keeps the first min(length, a.length), or `a` itself if the length is the same. */
+function resize(a: Uint32Array<ArrayBuffer>, length: number): Uint32Array<ArrayBuffer> {
+  if (length === a.length) return a;
+  const b = new Uint32Array(length);
+  b.set(length >= a.length ? a : a.subarray(0, length));
+  return b;
 }
 
 /** Real bytes of the octree's arrays. */
@@ -170,11 +259,18 @@ export function octreeStats(tree: OctreeData): { bytes: number; nodes: number; l
   };
 }
 
-/** A cube around the mesh bounds (same centre, side = the longest extent; a point scene gets side 1). */
+/**
+ * A cube around the mesh bounds (same centre, side = the longest extent; a
+ * point scene gets side 1e-6 of its distance from the origin, at least 1e-6).
+ * A scene whose extent would overflow float64 (vertices at ±1.6e308: max - min
+ * is Infinity) is refused here, before a NaN can reach a node's cube.
+ */
 export function rootCube(mesh: TriangleMesh): AABB {
   const b = meshBounds(mesh);
   if (!(b.min[0] <= b.max[0])) return { min: [0, 0, 0], max: [1, 1, 1] };
-  const centre = [0, 1, 2].map((a) => (b.min[a] + b.max[a]) / 2);
+  requireExtent('octree', b);
+  // Halves first: min + max itself could overflow near the top of the range.
+  const centre = [0, 1, 2].map((a) => b.min[a] / 2 + b.max[a] / 2);
   let side = Math.max(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]);
   if (!(side > 0)) side = Math.max(1e-6, Math.abs(centre[0]) * 1e-6, Math.abs(centre[1]) * 1e-6, Math.abs(centre[2]) * 1e-6);
   // A little larger than the bounds, so no triangle lies on the root's far faces exactly.
@@ -189,9 +285,10 @@ export function rootCube(mesh: TriangleMesh): AABB {
  * separating-axis test (triBoxOverlap.ts).
  */
 function childMask(
-  mesh: TriangleMesh, boxes: Float64Array, tri: number, p: { x: number; y: number; z: number }, half: number, eps: number,
+  mesh: TriangleMesh, boxes: Float64Array, tri: number, cubes: Float64Array, p: number, half: number, eps: number,
 ): number {
-  const midX = p.x + half, midY = p.y + half, midZ = p.z + half;
+  const x = cubes[4 * p], y = cubes[4 * p + 1], z = cubes[4 * p + 2];
+  const midX = x + half, midY = y + half, midZ = z + half;
   const b = 6 * tri;
   // Per axis: does the box reach the lower half and the upper half?
   const lowX = boxes[b] <= midX + eps, highX = boxes[b + 3] >= midX - eps;
@@ -203,14 +300,8 @@ function childMask(
   let mask = 0;
   for (let c = 0; c < 8; c++) {
     if (!((c & 4 ? highX : lowX) && (c & 2 ? highY : lowY) && (c & 1 ? highZ : lowZ))) continue;
-    const cx = p.x + (c & 4 ? half : 0) + quarter, cy = p.y + (c & 2 ? half : 0) + quarter, cz = p.z + (c & 1 ? half : 0) + quarter;
+    const cx = x + (c & 4 ? half : 0) + quarter, cy = y + (c & 2 ? half : 0) + quarter, cz = z + (c & 1 ? half : 0) + quarter;
     if (triangleTouchesBox(mesh.positions, 3 * ix[3 * tri], 3 * ix[3 * tri + 1], 3 * ix[3 * tri + 2], cx, cy, cz, quarter, eps)) mask |= 1 << c;
   }
   return mask;
-}
-
-function grow(a: Uint32Array, atLeast: number): Uint32Array<ArrayBuffer> {
-  const b = new Uint32Array(Math.max(atLeast, 2 * a.length));
-  b.set(a);
-  return b;
 }

@@ -4,6 +4,7 @@ export {
   leafOffset as octreeLeafOffset, leafCount as octreeLeafCount, LEAF_FLAG as OCTREE_LEAF_FLAG, OCTREE_DEFAULTS,
   type OctreeData, type OctreeOptions,
 } from './build';
+export { OCTREE_SCHEMA, MAX_OCTREE_DEPTH } from './schema';
 export {
   traverseOctree, createOctreeQuery, firstNode, exitPlane, exitTable, END, EXIT_PLANES, OCTREE_TRAVERSE_STEPS, octreeTraverseSource,
   type OctreeQuery, type OctreeTraversalEvent,

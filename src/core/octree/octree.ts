@@ -2,7 +2,7 @@
  * The octree as a ray accelerator (registered as `accelerators.octree`):
  * centre-split build (build.ts), parametric traversal (traverse.ts).
  */
-import type { Hit, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
+import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
 import type { Tracer } from '../trace';
 import { buildOctree, octreeStats, type OctreeData, type OctreeOptions } from './build';
 import { createOctreeQuery, traverseOctree, type OctreeQuery, type OctreeTraversalEvent } from './traverse';
@@ -10,30 +10,44 @@ import { createOctreeQuery, traverseOctree, type OctreeQuery, type OctreeTravers
 export class Octree implements RayAccelerator {
   readonly data: OctreeData;
   readonly mesh: TriangleMesh;
-  /** Milliseconds the build took. */
+  /** Milliseconds the build took (for the panels; tests compare counters, never this). */
   readonly buildMs: number;
   private readonly query: OctreeQuery;
 
-  /** Options are checked by the build (a wrong type or value throws there). */
-  constructor(mesh: TriangleMesh, options: OctreeOptions | Record<string, unknown> = {}) {
+  /** Options are checked against OCTREE_SCHEMA (schema.ts): unknown keys, wrong types and values out of range throw. */
+  constructor(mesh: TriangleMesh, options?: OctreeOptions | Record<string, unknown> | null) {
     const started = performance.now();
-    this.data = buildOctree(mesh, options as OctreeOptions);
+    this.data = buildOctree(mesh, options);
     this.buildMs = performance.now() - started;
     this.mesh = mesh;
     this.query = createOctreeQuery(this.data);
   }
 
-  intersect(ray: Ray, trace?: Tracer<OctreeTraversalEvent>): Hit | null {
-    return traverseOctree(this.data, this.mesh, ray, this.query, false, trace);
+  /** The nearest hit; with `out`, written into it (no allocation a ray) and returned. */
+  intersect(ray: Ray, out?: Hit): Hit | null {
+    return traverseOctree(this.data, this.mesh, ray, this.query, false, undefined, out);
   }
 
-  occluded(ray: Ray, trace?: Tracer<OctreeTraversalEvent>): boolean {
-    return traverseOctree(this.data, this.mesh, ray, this.query, true, trace) !== null;
+  occluded(ray: Ray): boolean {
+    return traverseOctree(this.data, this.mesh, ray, this.query, true, undefined, this.shadowHit) !== null;
   }
 
-  /** Nodes entered and triangles tested since the build (mailboxed tests are not counted). */
-  counters(): { nodesVisited: number; triangleTests: number } {
-    return { nodesVisited: this.query.nodesVisited, triangleTests: this.query.triangleTests };
+  /** The nearest hit (anyHit: the first found) with every step of the walk reported to `trace`: for the lab. */
+  intersectTraced(ray: Ray, trace: Tracer<OctreeTraversalEvent>, anyHit = false): Hit | null {
+    return traverseOctree(this.data, this.mesh, ray, this.query, anyHit, trace);
+  }
+
+  /** Scratch for occluded(): a shadow ray needs only whether, not where. */
+  private readonly shadowHit: Hit = { t: 0, triangle: -1, u: 0, v: 0 };
+
+  /** Since the build or resetCounters(): nodes entered, one box a ray (the root's), triangles tested (mailbox skips not counted). */
+  counters(): QueryCounters {
+    return { ...this.query.counters };
+  }
+
+  resetCounters(): void {
+    const c = this.query.counters;
+    c.nodesVisited = 0; c.boxesTested = 0; c.trianglesTested = 0;
   }
 
   stats(): StructureStats {

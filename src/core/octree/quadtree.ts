@@ -64,10 +64,12 @@ export function buildQuadtree(segments: Segment2[], options: QuadtreeOptions = {
   const size = Math.max(maxX - minX, maxY - minY, 1e-9) * (1 + 1e-7);
   const min: Vec2 = [(minX + maxX) / 2 - size / 2, (minY + maxY) / 2 - size / 2];
   const eps = size * 1e-9;
-  // Each segment as a ray from a to b, prepared once (a zero-length segment gets a tiny direction).
+  // Each segment as a ray from a to b, prepared once (a zero-length segment gets a direction far below the
+  // scene's size, yet within the range a ray may have: 2^-60 of the root, at least 2^-190).
+  const tiny = Math.max(size * 2 ** -60, 2 ** -190);
   const rays: PreparedRay[] = segments.map((s) => {
     const dx = s.b[0] - s.a[0], dy = s.b[1] - s.a[1];
-    return prepareRay({ origin: [s.a[0], s.a[1], 0], direction: dx === 0 && dy === 0 ? [1e-300, 0, 0] : [dx, dy, 0], tMin: 0, tMax: 1 });
+    return prepareRay({ origin: [s.a[0], s.a[1], 0], direction: dx === 0 && dy === 0 ? [tiny, 0, 0] : [dx, dy, 0], tMin: 0, tMax: 1 });
   });
   const nodes: number[] = [0, 0];
   const refs: number[] = [];
@@ -87,8 +89,11 @@ export function buildQuadtree(segments: Segment2[], options: QuadtreeOptions = {
           }
         }
       }
-      // Split only when it helps: some child must get fewer segments than the node.
-      if (!(p.items.length > leafSize && p.depth < maxDepth && lists.some((l) => l.length < p.items.length))) {
+      // Split only when it helps, as the octree (build.ts): some non-empty child gets fewer segments than
+      // the node, or a single child gets them all (the square shrinks); empty children alone are no progress.
+      const nonEmpty = lists.filter((l) => l.length > 0).length;
+      const progress = nonEmpty === 1 || lists.some((l) => l.length > 0 && l.length < p.items.length);
+      if (!(p.items.length > leafSize && p.depth < maxDepth && progress)) {
         nodes[2 * p.node] = refs.length;
         nodes[2 * p.node + 1] = (LEAF_FLAG | p.items.length) >>> 0;
         refs.push(...p.items);

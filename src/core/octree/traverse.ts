@@ -19,8 +19,14 @@
  * middle plane belongs to the upper half, as a grid point on a face does).
  * Origins inside the octree need no special case: nodes whose exit lies
  * before tMin are skipped. The recursion of the paper runs on an explicit stack.
+ *
+ * The walk is bounded: the exit table only ever sets bits, so a node's
+ * children are entered at most four times and each node at most once a ray.
+ * Entering more nodes than the tree has (or going deeper than its depth) can
+ * only come from a broken tree, a NaN in its numbers or a child index that
+ * loops back; the walk then stops with a RangeError instead of spinning.
  */
-import type { Hit, Ray, TriangleMesh, Vec3 } from '../types';
+import type { Hit, QueryCounters, Ray, TriangleMesh, Vec3 } from '../types';
 import type { Tracer } from '../trace';
 import { emptyPreparedRay, prepareRay, type PreparedRay } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle, type TriangleHit } from '../geometry/triangle';
@@ -82,8 +88,13 @@ export interface OctreeQuery {
   childOf: Int32Array;
   mailbox: Uint32Array;
   rayId: number;
-  nodesVisited: number;
-  triangleTests: number;
+  /**
+   * The work of every query (types.ts): nodesVisited = nodes entered,
+   * boxesTested = one a ray (the root's slab test: children's parameters are
+   * derived from it, no box is tested again), trianglesTested = ray/triangle
+   * tests run (mailbox skips not counted).
+   */
+  counters: QueryCounters;
 }
 
 export function createOctreeQuery(tree: OctreeData): OctreeQuery {
@@ -92,11 +103,15 @@ export function createOctreeQuery(tree: OctreeData): OctreeQuery {
     ray: emptyPreparedRay(), hit: emptyTriangleHit(),
     node: new Int32Array(frames), current: new Int32Array(frames), t: new Float64Array(9 * frames),
     box: new Float64Array(4 * frames), childOf: new Int32Array(frames),
-    mailbox: new Uint32Array(tree.triangleCount), rayId: 0, nodesVisited: 0, triangleTests: 0,
+    mailbox: new Uint32Array(tree.triangleCount), rayId: 0,
+    counters: { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 },
   };
 }
 
-/** The nearest hit in [tMin, tMax] (anyHit: the first found), ties to the lower triangle index; or null. */
+/**
+ * The nearest hit in [tMin, tMax] (anyHit: the first found), ties to the lower
+ * triangle index; or null. With `out`, the hit is written into it and returned.
+ */
 export function traverseOctree(
   tree: OctreeData,
   mesh: TriangleMesh,
@@ -104,8 +119,10 @@ export function traverseOctree(
   query: OctreeQuery,
   anyHit = false,
   trace?: Tracer<OctreeTraversalEvent>,
+  out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, query.ray);
+  const work = query.counters;
   const { min, max } = tree.bounds;
   // Mirror negative components about the root's centre; a collects their bits.
   let a = 0;
@@ -119,6 +136,7 @@ export function traverseOctree(
   rootParameters(ox, dx, min[0], max[0], t, 0);
   rootParameters(oy, dy, min[1], max[1], t, 1);
   rootParameters(oz, dz, min[2], max[2], t, 2);
+  work.boxesTested++;
   if (!(Math.max(t[0], t[1], t[2]) <= Math.min(t[3], t[4], t[5]))) {
     trace?.({ step: 'miss-root', t0: [t[0], t[1], t[2]], t1: [t[3], t[4], t[5]] }); // @step miss-root
     return null;
@@ -132,13 +150,16 @@ export function traverseOctree(
   stackNode[0] = 0; current[0] = -1; childOf[0] = -1;
   let sp = 1;
   let bestT = r.tMax, bestTri = -1, bestU = 0, bestV = 0;
+  // Each node is entered at most once a ray; written so that a NaN count fails the test at once.
+  let nodesLeft = tree.nodeCount;
   traversal: while (sp > 0) {
     const f = sp - 1, tf = 9 * f, node = stackNode[f];
     if (current[f] < 0) {
       // Entering the node.
+      if (!(nodesLeft-- > 0)) throw walkOverrun(tree);
       const tEntry = Math.max(t[tf], t[tf + 1], t[tf + 2]);
       trace?.({ step: 'enter-node', node, path: Array.from(childOf.subarray(1, sp)), depth: f, t0: [t[tf], t[tf + 1], t[tf + 2]], t1: [t[tf + 3], t[tf + 4], t[tf + 5]], leaf: isLeaf(nodes, node) }); // @step enter-node
-      query.nodesVisited++;
+      work.nodesVisited++;
       if (t[tf + 3] < r.tMin || t[tf + 4] < r.tMin || t[tf + 5] < r.tMin) {
         // The node lies before the ray's interval (an origin inside the octree, or tMin > 0).
         trace?.({ step: 'skip-node', node, t0: [t[tf], t[tf + 1], t[tf + 2]], t1: [t[tf + 3], t[tf + 4], t[tf + 5]] }); // @step skip-node
@@ -160,7 +181,7 @@ export function traverseOctree(
             continue;
           }
           mailbox[tri] = rayId;
-          query.triangleTests++;
+          work.trianglesTested++;
           const found = intersectTriangle(r, positions, indices, tri, r.tMin, bestT, hit);
           trace?.({ step: 'test-triangle', node, triangle: tri, hit: found, t: found ? hit.t : Infinity }); // @step test-triangle
           if (found && (hit.t < bestT || bestTri < 0 || tri < bestTri)) {
@@ -205,11 +226,23 @@ export function traverseOctree(
     box[bf + 6] = box[bf + 2] + (c & 1 ? half : 0);
     box[bf + 7] = half;
     const childNode = firstChild(nodes, node) + (c ^ a);
+    if (sp >= stackNode.length) throw walkOverrun(tree); // deeper than the tree: a broken tree, never a real one
     stackNode[sp] = childNode; current[sp] = -1; childOf[sp] = c ^ a;
     sp++;
     trace?.({ step: 'enter-child', node, child: c, realChild: c ^ a, childNode, t0: [t[tc], t[tc + 1], t[tc + 2]], t1: [t[tc + 3], t[tc + 4], t[tc + 5]], tm: [t[tf + 6], t[tf + 7], t[tf + 8]], a }); // @step enter-child
   }
-  return bestTri < 0 ? null : { t: bestT, triangle: bestTri, u: bestU, v: bestV };
+  if (bestTri < 0) return null;
+  const result = out ?? { t: 0, triangle: 0, u: 0, v: 0 };
+  result.t = bestT; result.triangle = bestTri; result.u = bestU; result.v = bestV;
+  return result;
+}
+
+/** The error of a walk that entered more nodes than the tree has, or went deeper than its depth. */
+function walkOverrun(tree: OctreeData): RangeError {
+  return new RangeError(
+    `the octree walk entered more than its ${tree.nodeCount} nodes (depth ${tree.maxDepth}), which a ray never does: ` +
+    'the tree is broken (a child index that loops back, or a NaN or Infinity in its root cube)',
+  );
 }
 
 /**

@@ -22,10 +22,10 @@ import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
-import { drawRay, rayDrag } from '../kdtree/draw2d';
-import { meshObject, boxEdges } from '../kdtree/three-parts';
+import { drawRay, rayDrag } from '../base/ray2d';
+import { meshObject, boxEdges, dot, orderColorHex, rayLine, trianglesObject, voxel } from '../base/three-parts';
 import { GRID_RAY_2D, GRID_WALLS, gridMesh, wallMesh, type GridMeshName } from './scenes';
-import { dot, fillRect, fmt, label, line, orderColor, orderColorHex, rayLine, trianglesObject, voxel } from './draw';
+import { fillRect, fmt, label, line, orderColor } from '../base/draw2d';
 
 export const gridDdaWidget = defineWidget({
   name: 'grid-dda',
@@ -138,11 +138,11 @@ class GridDdaWidget implements Widget {
     try {
       const r = this.v.resolution;
       if (this.is3d) {
-        this.grid = new UniformGrid(gridMesh(this.v.mesh as GridMeshName), { resolution: [r, r, r] });
+        this.grid = new UniformGrid(gridMesh(this.v.mesh as GridMeshName), { resolution: r });
         this.ray = sceneChanged ? this.defaultRay3() : this.linkRay(this.defaultRay3());
         this.build3d();
       } else {
-        this.grid = new UniformGrid(wallMesh(), { resolution: [r, r, 1] });
+        this.grid = new UniformGrid(wallMesh(), { resolution: r, nz: 1 });
         this.ray = this.linkRay(this.ray);
       }
       this.error.textContent = '';
@@ -162,7 +162,7 @@ class GridDdaWidget implements Widget {
 
   private rerecord(step: number): void {
     try {
-      this.events = record<GridTraversalEvent, unknown>((trace) => this.grid!.intersect(this.ray, trace)).events;
+      this.events = record<GridTraversalEvent, unknown>((trace) => this.grid!.intersectTraced(this.ray, trace)).events;
       this.error.textContent = '';
     } catch (error) {
       this.error.textContent = (error as Error).message;

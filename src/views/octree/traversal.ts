@@ -26,10 +26,10 @@ import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
-import { drawRay, rayDrag } from '../kdtree/draw2d';
-import { meshObject, boxEdges } from '../kdtree/three-parts';
-import { dot, fillRect, fmt, label, line, rayLine, trianglesObject, voxel } from '../grid/draw';
-import { gridMesh, type GridMeshName } from '../grid/scenes';
+import { drawRay, rayDrag } from '../base/ray2d';
+import { meshObject, boxEdges, dot, rayLine, trianglesObject, voxel } from '../base/three-parts';
+import { fillRect, fmt, label, line } from '../base/draw2d';
+import { gridMesh, type GridMeshName } from '../base/meshes';
 import { ExitTablePanel } from './exit-table';
 
 export const octreeTraversalWidget = defineWidget({
@@ -194,7 +194,7 @@ class OctreeTraversalWidget implements Widget {
   private rerecord(step: number): void {
     try {
       if (this.is3d) {
-        this.events = record<OctreeTraversalEvent, unknown>((trace) => this.octree!.intersect(this.ray, trace)).events;
+        this.events = record<OctreeTraversalEvent, unknown>((trace) => this.octree!.intersectTraced(this.ray, trace)).events;
       } else {
         const ray2: Ray2 = { origin: [this.ray.origin[0], this.ray.origin[1]], direction: [this.ray.direction[0], this.ray.direction[1]] };
         this.events = record<QuadtreeTraversalEvent, unknown>((trace) => traverseQuadtree(this.quad!, ray2, trace)).events;

@@ -131,7 +131,7 @@ export const gridSuite: BenchSuite = {
       }
       stadiumRows.push([
         `grid, lambda ${lambda}`, `${s.nx}x${s.ny}x${s.nz}`, ms, s.bytes / 1024, teapotCells,
-        (after.triangleTests - before.triangleTests) / rays.count, mrays,
+        (after.trianglesTested - before.trianglesTested) / rays.count, mrays,
       ]);
     }
     for (const name of names.filter((n) => n !== 'grid' && n !== 'brute')) {

@@ -57,7 +57,7 @@ describe('grid build', () => {
   });
 
   it('point lookup is the lecture\'s i = kx * (p.x - min.x), floored and clamped', () => {
-    const grid = buildGrid(slab(), { resolution: [4, 2, 1] });
+    const grid = buildGrid(slab(), { nx: 4, ny: 2, nz: 1 });
     const { min } = grid.bounds;
     expect(grid.k[0]).toBeCloseTo(4 / (grid.bounds.max[0] - min[0]), 12);
     expect(cellOf(grid, [0.5, 0.5, 0.5])).toEqual([0, 0, 0]);
@@ -93,15 +93,15 @@ describe('grid build', () => {
 
   it('rejects bad options with a clear RangeError, and a grid over the memory budget before allocating it', () => {
     const mesh = randomSoup(100, 1);
-    expect(() => buildGrid(mesh, { resolution: [0, 4, 4] })).toThrow(RangeError);
-    expect(() => buildGrid(mesh, { resolution: [4, 4.5, 4] })).toThrow(/resolution\[1\]/);
-    expect(() => buildGrid(mesh, { resolution: [4, 4, NaN] })).toThrow(RangeError);
+    expect(() => buildGrid(mesh, { nx: 0, ny: 4, nz: 4 })).toThrow(RangeError);
+    expect(() => buildGrid(mesh, { nx: 4, ny: 4.5, nz: 4 })).toThrow(/options\.ny/);
+    expect(() => buildGrid(mesh, { nx: 4, ny: 4, nz: NaN })).toThrow(RangeError);
     expect(() => buildGrid(mesh, { lambda: 0 })).toThrow(/lambda/);
     expect(() => buildGrid(mesh, { lambda: NaN })).toThrow(/lambda/);
-    expect(() => buildGrid(mesh, { resolution: [4096, 4096, 4096] })).toThrow(/maxBytes/);
+    expect(() => buildGrid(mesh, { nx: 4096, ny: 4096, nz: 4096 })).toThrow(/maxBytes/);
     // The references alone over the budget: huge triangles in a fine grid.
     const big = randomSoup(50, 1, 3);
-    expect(() => buildGrid(big, { resolution: [100, 100, 100], maxBytes: 8 * 1024 * 1024 })).toThrow(/references/);
-    expect(() => buildGrid(mesh, { lambda: 1e9 })).toThrow(/maxBytes/);
+    expect(() => buildGrid(big, { nx: 100, ny: 100, nz: 100, maxBytes: 8 * 1024 * 1024 })).toThrow(/references/);
+    expect(() => buildGrid(mesh, { lambda: 1e6 })).toThrow(/maxBytes/);
   });
 });

@@ -29,8 +29,8 @@ describe('the teapot in a stadium', () => {
       expect(grid.intersect(ray)).toEqual(expected);
       expect(octree.intersect(ray)).toEqual(expected);
     }
-    const gridTests = grid.counters().triangleTests / rays.count;
-    const octreeTests = octree.counters().triangleTests / rays.count;
+    const gridTests = grid.counters().trianglesTested / rays.count;
+    const octreeTests = octree.counters().trianglesTested / rays.count;
     expect(gridTests).toBeGreaterThan(500);
     expect(gridTests).toBeGreaterThan(20 * octreeTests);
     // Resolving the teapot costs the grid memory: lambda = 1024 puts the teapot in only a few cells, yet needs megabytes.

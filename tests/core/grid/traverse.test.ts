@@ -23,9 +23,9 @@ describe('grid traversal', () => {
   });
 
   it('walks the cells of voxelWalk, in order, and reports each step', () => {
-    const grid = new UniformGrid(scene(), { resolution: [9, 9, 3] });
+    const grid = new UniformGrid(scene(), { nx: 9, ny: 9, nz: 3 });
     const ray: Ray = { origin: [-0.5, 0.3, 0.1], direction: [1, 0.02, 0.01] };
-    const { events } = record<GridTraversalEvent, unknown>((trace) => grid.intersect(ray, trace));
+    const { events } = record<GridTraversalEvent, unknown>((trace) => grid.intersectTraced(ray, trace));
     const visited = events.filter((e) => e.step === 'visit-cell').map((e) => (e as { cell: number[] }).cell);
     const walk = voxelWalk(grid.data.bounds, grid.data.resolution, ray);
     expect(visited).toEqual(walk.slice(0, visited.length));
@@ -39,11 +39,11 @@ describe('grid traversal', () => {
 
   it('tests a triangle spanning many cells once a ray (mailboxing), and finds the hit in a later cell', () => {
     const mesh = scene();
-    const grid = new UniformGrid(mesh, { resolution: [9, 9, 3] });
+    const grid = new UniformGrid(mesh, { nx: 9, ny: 9, nz: 3 });
     // Along the big triangle's plane direction, slightly rising: it crosses many cells holding the big triangle.
     // It reaches z = 0.5 at t = 5 (x = 4.5), five cells after the first cell holding the big triangle.
     const ray: Ray = { origin: [-0.5, 0.5, 0.4], direction: [1, 0, 0.02] };
-    const { result, events } = record<GridTraversalEvent, unknown>((trace) => grid.intersect(ray, trace));
+    const { result, events } = record<GridTraversalEvent, unknown>((trace) => grid.intersectTraced(ray, trace));
     const tests = events.filter((e) => e.step === 'test-triangle' && (e as { triangle: number }).triangle === 0);
     const skips = events.filter((e) => e.step === 'mailbox-skip' && (e as { triangle: number }).triangle === 0);
     expect(tests).toHaveLength(1);
@@ -62,7 +62,7 @@ describe('grid traversal', () => {
     const grid = new UniformGrid(scene());
     expect(grid.occluded({ origin: [3, 3, 0], direction: [0, 0, 1] })).toBe(true);
     expect(grid.occluded({ origin: [3, 3, 0], direction: [0, 0, 1], tMax: 0.4 })).toBe(false);
-    const { events } = record<GridTraversalEvent, unknown>((trace) => grid.intersect({ origin: [50, 50, 50], direction: [1, 0, 0] }, trace));
+    const { events } = record<GridTraversalEvent, unknown>((trace) => grid.intersectTraced({ origin: [50, 50, 50], direction: [1, 0, 0] }, trace));
     expect(events).toEqual([{ step: 'miss-grid' }]);
   });
 
@@ -74,7 +74,7 @@ describe('grid traversal', () => {
     const grid = new UniformGrid(randomSoup(200, 4, 0.3));
     const seen = new Set<string>();
     for (let i = 0; i < 50; i++) {
-      record<GridTraversalEvent, unknown>((trace) => grid.intersect({ origin: [-2, i / 25 - 1, 0.3], direction: [1, 0.01 * i, 0.02] }, trace)).events.forEach((e) => seen.add(e.step));
+      record<GridTraversalEvent, unknown>((trace) => grid.intersectTraced({ origin: [-2, i / 25 - 1, 0.3], direction: [1, 0.01 * i, 0.02] }, trace)).events.forEach((e) => seen.add(e.step));
     }
     for (const s of seen) expect(GRID_TRAVERSE_STEPS as readonly string[]).toContain(s);
   });

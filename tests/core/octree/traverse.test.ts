@@ -68,7 +68,7 @@ describe('octree parametric traversal (Revelles et al. 2000)', () => {
 
   it('enters exactly the children the ray crosses, in ray order, for every sign of the direction', () => {
     const mesh = corners();
-    const tree = new Octree(mesh, { maxDepth: 1, leafSize: 0 });
+    const tree = new Octree(mesh, { maxDepth: 1, leafSize: 1 });
     const brute = new BruteForce(mesh);
     const { min, max } = tree.data.bounds;
     const random = mulberry32(17);
@@ -80,7 +80,7 @@ describe('octree parametric traversal (Revelles et al. 2000)', () => {
       if (k % 7 === 0) direction[k % 3] = k % 2 ? 0 : -0;
       const ray: Ray = { origin, direction };
       if (brute.intersect(ray)) continue; // a hit would end the walk early
-      const { events } = record<OctreeTraversalEvent, unknown>((trace) => tree.intersect(ray, trace));
+      const { events } = record<OctreeTraversalEvent, unknown>((trace) => tree.intersectTraced(ray, trace));
       const tested = events.filter((e) => e.step === 'leaf-test').map((e) => (e as { node: number }).node - firstChild(tree.data.nodes, 0));
       expect(tested).toEqual(childrenCrossed(min, max, ray));
       const mirror = events[0] as Extract<OctreeTraversalEvent, { step: 'mirror' }>;
@@ -95,8 +95,8 @@ describe('octree parametric traversal (Revelles et al. 2000)', () => {
   it('-0 and +0 direction components give the same traversal', () => {
     const tree = new Octree(randomSoup(300, 2, 0.2), { leafSize: 2 });
     for (const origin of [[0.1, -2, 0.3], [0, -2, 0], [0.25, -2, -0.5]] as Vec3[]) {
-      const plus = record<OctreeTraversalEvent, unknown>((trace) => tree.intersect({ origin, direction: [0, 1, 0] }, trace));
-      const minus = record<OctreeTraversalEvent, unknown>((trace) => tree.intersect({ origin, direction: [-0, 1, -0] }, trace));
+      const plus = record<OctreeTraversalEvent, unknown>((trace) => tree.intersectTraced({ origin, direction: [0, 1, 0] }, trace));
+      const minus = record<OctreeTraversalEvent, unknown>((trace) => tree.intersectTraced({ origin, direction: [-0, 1, -0] }, trace));
       expect(minus.result).toEqual(plus.result);
       expect(minus.events.filter((e) => e.step !== 'mirror')).toEqual(plus.events.filter((e) => e.step !== 'mirror'));
     }
@@ -111,8 +111,8 @@ describe('octree parametric traversal (Revelles et al. 2000)', () => {
     const random = mulberry32(3);
     for (let i = 0; i < 100; i++) {
       const ray: Ray = { origin: [random() * 4 - 2, random() * 4 - 2, random() * 4 - 2], direction: [random() - 0.5, random() - 0.5, random() - 0.5] };
-      record<OctreeTraversalEvent, unknown>((trace) => tree.intersect(ray, trace)).events.forEach((e) => seen.add(e.step));
-      record<OctreeTraversalEvent, unknown>((trace) => tree.intersect({ origin: [9, 9, 9], direction: [1, 0, 0] }, trace)).events.forEach((e) => seen.add(e.step));
+      record<OctreeTraversalEvent, unknown>((trace) => tree.intersectTraced(ray, trace)).events.forEach((e) => seen.add(e.step));
+      record<OctreeTraversalEvent, unknown>((trace) => tree.intersectTraced({ origin: [9, 9, 9], direction: [1, 0, 0] }, trace)).events.forEach((e) => seen.add(e.step));
     }
     for (const s of seen) expect(OCTREE_TRAVERSE_STEPS as readonly string[]).toContain(s);
     expect(seen.size).toBe(OCTREE_TRAVERSE_STEPS.length);
