@@ -130,14 +130,17 @@ describe('the regular-grid page', () => {
     await page.close();
   });
 
-  it('the teapot in a stadium: measured rows for grid, octree and kd-tree; the grid is the slowest', async () => {
+  it('the teapot in a stadium: measured rows for grid, octree and kd-tree; the grid does by far the most work', async () => {
     const { page, errors } = await open('#/grid?part=stadium');
     await page.waitForFunction(() => document.querySelectorAll('[data-testid="stadium-row"]').length === 3, undefined, { timeout: 30000 });
-    const rate = async (name: string) => Number(await page.locator(`[data-structure="${name}"] [data-testid="stadium-rate"]`).innerText());
-    const [grid, octree, kd] = [await rate('grid'), await rate('octree'), await rate('kdtree')];
-    expect(grid).toBeGreaterThan(0);
-    expect(grid).toBeGreaterThan(octree);
-    expect(grid).toBeGreaterThan(kd);
+    // Counters, not milliseconds: triangle tests a ray, counted by each structure.
+    const tests = async (name: string) => Number(await page.locator(`[data-structure="${name}"] [data-testid="stadium-tests"]`).innerText());
+    const hits = async (name: string) => page.locator(`[data-structure="${name}"] [data-testid="stadium-hits"]`).innerText();
+    const [grid, octree, kd] = [await tests('grid'), await tests('octree'), await tests('kdtree')];
+    expect(grid).toBeGreaterThan(20 * octree);
+    expect(grid).toBeGreaterThan(20 * kd);
+    expect(await hits('octree')).toBe(await hits('grid'));
+    expect(await hits('kdtree')).toBe(await hits('grid'));
     expect(errors).toEqual([]);
     await page.close();
   }, 40000);

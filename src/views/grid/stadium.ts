@@ -27,7 +27,7 @@ export const gridStadiumWidget = defineWidget({
 const STRUCTURES = ['grid', 'octree', 'kdtree'] as const;
 type Name = typeof STRUCTURES[number];
 
-interface Measured { name: Name; buildMs: number; stats: StructureStats; msPer1000: number; hits: number; rays: number }
+interface Measured { name: Name; buildMs: number; stats: StructureStats; msPer1000: number; hits: number; rays: number; testsPerRay: number }
 
 class GridStadiumWidget implements Widget {
   readonly element: HTMLElement;
@@ -83,7 +83,7 @@ class GridStadiumWidget implements Widget {
   }
 
   private render(results: Measured[]): void {
-    const head = [t('structure', 'структура'), t('build, ms', 'построение, мс'), t('memory, KiB', 'память, КиБ'), t('cells / nodes', 'ячеек / узлов'), t('ms per 1000 rays', 'мс на 1000 лучей'), t('hits', 'попаданий'), t('detail', 'подробности')];
+    const head = [t('structure', 'структура'), t('build, ms', 'построение, мс'), t('memory, KiB', 'память, КиБ'), t('cells / nodes', 'ячеек / узлов'), t('ms per 1000 rays', 'мс на 1000 лучей'), t('triangle tests a ray', 'тестов треугольников на луч'), t('hits', 'попаданий'), t('detail', 'подробности')];
     const detail = (r: Measured) => r.name === 'grid'
       ? t(`${r.stats.nx} × ${r.stats.ny} × ${r.stats.nz} cells; up to ${r.stats.maxTrianglesPerCell} triangles in one cell`, `${r.stats.nx} × ${r.stats.ny} × ${r.stats.nz} ячеек; до ${r.stats.maxTrianglesPerCell} треугольников в ячейке`)
       : t(`depth ${r.stats.maxDepth}, ${r.stats.leaves} leaves`, `глубина ${r.stats.maxDepth}, листьев ${r.stats.leaves}`);
@@ -95,7 +95,8 @@ class GridStadiumWidget implements Widget {
         el('td', {}, (r.stats.bytes / 1024).toFixed(1)),
         el('td', {}, String(r.stats.nodes)),
         el('td', { 'data-testid': 'stadium-rate' }, r.msPer1000.toFixed(2)),
-        el('td', {}, `${r.hits} / ${r.rays}`),
+        el('td', { 'data-testid': 'stadium-tests' }, r.testsPerRay.toFixed(1)),
+        el('td', { 'data-testid': 'stadium-hits' }, `${r.hits} / ${r.rays}`),
         el('td', { style: 'text-align: left; font-family: inherit' }, detail(r)))))));
     const chart = (title: string, value: (r: Measured) => number, unit: string) => {
       const max = Math.max(...results.map(value), 1e-9);
@@ -121,10 +122,13 @@ function measure(name: Name, scene: StadiumScene, rays: RaySet): Measured {
     for (let i = 0; i < rays.count; i++) if (acc.intersect(rayAt(rays, i, ray))) hits++;
     return hits;
   };
-  const hits = pass(); // warm-up pass, also counts the hits
+  // The first pass warms up, counts the hits, and counts the work: triangle tests a ray (a counter, not a clock).
+  acc.resetCounters();
+  const hits = pass();
+  const testsPerRay = acc.counters().trianglesTested / rays.count;
   const start = performance.now();
   let done = 0;
   while (done === 0 || performance.now() - start < 120) { pass(); done += rays.count; }
   const ms = performance.now() - start;
-  return { name, buildMs, stats: acc.stats(), msPer1000: (ms / done) * 1000, hits, rays: rays.count };
+  return { name, buildMs, stats: acc.stats(), msPer1000: (ms / done) * 1000, hits, rays: rays.count, testsPerRay };
 }

@@ -53,7 +53,8 @@ describe('the animated scene (BART in spirit) for the rebuild-every-frame benchm
     expect(race.hits).toBe(brute.hits);
     expect(race.rays).toBe(camera.count + 5 * race.hits);
     expect(race.rays).toBe(brute.rays);
-    expect(race.buildMs).toBeGreaterThanOrEqual(0);
+    // The race's structure did the tracing: each hit took at least one triangle test (a counter; the build time is not asserted).
+    expect(race.accelerator.counters().trianglesTested).toBeGreaterThanOrEqual(race.hits);
     expect(race.accelerator.stats().nodes).toBeGreaterThan(1);
     expect(traceFourRays(race.accelerator, mesh, camera, 3)).toBe(race.rays); // seeded: the same rays again
   });
