@@ -2,7 +2,6 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { Ray, TriangleMesh, Vec3 } from '../../src/core/types';
 import { accelerators } from '../../src/core/accelerators';
-import { BruteForce } from '../../src/core/brute/brute';
 import { Bih2, raySegment2 } from '../../src/core/bih/bih';
 import { prepareRay, slabEntry } from '../../src/core/geometry/ray';
 
@@ -33,7 +32,8 @@ const options = fc.record({
 describe('BIH against brute force (seeded fast-check)', () => {
   it('accelerators.bih: the same nearest hit (t, triangle, u, v) and the same occlusion answer', () => {
     fc.assert(fc.property(mesh, fc.array(ray, { minLength: 1, maxLength: 20 }), options, (m, rays, opts) => {
-      const bih = accelerators.bih(m, opts), brute = new BruteForce(m);
+      // Both through the registry: it rescales a ray whose direction is outside 2^±200 alike for both.
+      const bih = accelerators.bih(m, opts), brute = accelerators.brute(m);
       for (const r of rays as Ray[]) {
         expect(bih.intersect(r)).toEqual(brute.intersect(r));
         expect(bih.occluded(r)).toBe(brute.occluded(r));

@@ -8,8 +8,6 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { BruteForce } from '../../src/core/brute/brute';
 import { bruteKNearest, bruteRadius } from '../../src/core/brute/points';
-import { prepareRay } from '../../src/core/geometry/ray';
-import { emptyTriangleHit, intersectTriangle } from '../../src/core/geometry/triangle';
 import { KD_STRATEGIES, KdTreeAccelerator, buildKdPointTree, kNearest, radiusSearch } from '../../src/core/kdtree';
 import type { Ray, TriangleMesh, Vec3 } from '../../src/core/types';
 
@@ -35,13 +33,10 @@ const component = fc.oneof(fc.constant(0), coord.filter((x) => x === 0 || Math.a
 const direction = fc.tuple(component, component, component).filter((d) => d[0] !== 0 || d[1] !== 0 || d[2] !== 0);
 const ray = fc.record({ origin: vec3(fc.oneof(coord, grid).map((x) => x * 1.5)), direction }).map((r) => r as Ray);
 
-/** The kd hit must be the brute-force hit: same t, and a triangle that really is hit at that t. */
-function sameHit(mesh: TriangleMesh, kd: ReturnType<KdTreeAccelerator['intersect']>, brute: ReturnType<BruteForce['intersect']>, r: Ray): boolean {
+/** The kd hit must be the brute-force hit: same t and, at equal t, the same (lower-index) triangle. */
+function sameHit(kd: ReturnType<KdTreeAccelerator['intersect']>, brute: ReturnType<BruteForce['intersect']>): boolean {
   if (kd === null || brute === null) return kd === brute;
-  if (kd.t !== brute.t) return false;
-  if (kd.triangle === brute.triangle) return true;
-  const out = emptyTriangleHit();
-  return intersectTriangle(prepareRay(r), mesh.positions, mesh.indices, kd.triangle, kd.t, kd.t, out) && out.t === kd.t;
+  return kd.t === brute.t && kd.triangle === brute.triangle && kd.u === brute.u && kd.v === brute.v;
 }
 
 describe('kd-tree ray queries against brute force', () => {
@@ -53,7 +48,7 @@ describe('kd-tree ray queries against brute force', () => {
           const brute = new BruteForce(m);
           for (const r of rays) {
             const b = brute.intersect(r);
-            if (!sameHit(m, kd.intersect(r), b, r)) return false;
+            if (!sameHit(kd.intersect(r), b)) return false;
             if (kd.occluded(r) !== (b !== null)) return false;
             // A bounded ray: any hit up to just before the nearest.
             if (b !== null && b.t > 0) {
@@ -76,7 +71,7 @@ describe('kd-tree ray queries against brute force', () => {
         const target: Vec3 = [m.positions[v], m.positions[v + 1], m.positions[v + 2]];
         for (const d of [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [0.3, -0.7, 0.2]] as Vec3[]) {
           const r: Ray = { origin: [target[0] - 3 * d[0], target[1] - 3 * d[1], target[2] - 3 * d[2]], direction: d };
-          if (!sameHit(m, kd.intersect(r), brute.intersect(r), r)) return false;
+          if (!sameHit(kd.intersect(r), brute.intersect(r))) return false;
         }
       }
       return true;
@@ -109,4 +104,23 @@ describe('kd-tree point queries against brute force', () => {
       });
     }
   }
+
+  it('a point set scaled by 2^k (any k the float64 range allows) gives the same answers, distances scaled by 2^k', () => {
+    // Coordinates on a grid of 1/64: scaled by 2^-1000 they are still normal numbers, so scaling is exact.
+    const c = fc.integer({ min: -64, max: 64 }).map((i) => i / 64);
+    fc.assert(fc.property(fc.array(fc.tuple(c, c, c), { minLength: 1, maxLength: 60 }), fc.tuple(c, c, c),
+      fc.integer({ min: -1000, max: 1000 }), fc.constantFrom(...KD_STRATEGIES), fc.integer({ min: 1, max: 8 }),
+      (pts, q, k, strategy, count) => {
+        const s = 2 ** k;
+        const base = buildKdPointTree(pts as Vec3[], { strategy }), scaled = buildKdPointTree(pts.map((p) => p.map((x) => x * s)) as Vec3[], { strategy });
+        const near = kNearest(base, q, count), far = kNearest(scaled, q.map((x) => x * s), count);
+        expect(far.indices).toEqual(near.indices);
+        expect(far.distances).toEqual(near.distances.map((d) => d * s));
+        const r = near.distances.at(-1)!;
+        const inside = radiusSearch(base, q, r), scaledInside = radiusSearch(scaled, q.map((x) => x * s), r * s);
+        expect(scaledInside.indices).toEqual(inside.indices);
+        const xyz = new Float64Array(pts.flat().map((x) => x * s));
+        expect(far).toEqual(bruteKNearest(xyz, q.map((x) => x * s) as Vec3, count));
+      }), { seed: 42, numRuns: 200 });
+  });
 });

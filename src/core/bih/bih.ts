@@ -6,17 +6,19 @@
  */
 import type { Box2, Segment2 } from '../scenes/scenes2d';
 import type { Tracer } from '../trace';
-import type { Hit, Ray, RayAccelerator, TriangleMesh } from '../types';
+import type { Hit, QueryCounters, Ray, RayAccelerator, TriangleMesh } from '../types';
+import { resolveOptions } from '../options';
 import { describe } from '../errors';
 import { validateMesh, validateRay } from '../geometry/validate';
 import { emptyPreparedRay, prepareRay, slabEntry, type PreparedRay } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
 import { triangleBounds } from '../geometry/mesh';
 import { buildBih, type BihBuildEvent, type BihBuildOptions } from './build';
+import { BIH_SCHEMA } from './schema';
 import { BihStack, traverseBih, type BihHit, type BihItemTest, type BihTraverseEvent } from './traverse';
 import type { BihStats, BihTree } from './tree';
 
-/** Build options of the registry entry (see BihBuildOptions; defaults: leaves of 2, depth 64, empty-space ratio 0.25). */
+/** Options of the registry entry (declared in schema.ts; defaults: leaves of 2, depth 64, empty-space ratio 0.25). */
 export type BihOptions = Omit<BihBuildOptions, 'axes'>;
 
 export class Bih implements RayAccelerator {
@@ -28,22 +30,33 @@ export class Bih implements RayAccelerator {
   private readonly hit: BihHit = { item: -1, t: Infinity };
   private readonly test: BihItemTest;
 
-  constructor(mesh: TriangleMesh, options: BihOptions = {}, buildTrace?: Tracer<BihBuildEvent>) {
+  constructor(mesh: TriangleMesh, options?: BihOptions | null, buildTrace?: Tracer<BihBuildEvent>) {
     validateMesh(mesh);
     this.mesh = mesh;
-    this.tree = buildBih(triangleBounds(mesh), { ...pickOptions(options), axes: 3 }, buildTrace);
+    // Checked against the registry's schema (no `axes`: a mesh is split on all three).
+    const resolved = resolveOptions('bih', BIH_SCHEMA, options);
+    this.tree = buildBih(triangleBounds(mesh), { ...resolved, axes: 3 }, buildTrace);
     this.stack = new BihStack(this.tree.maxDepth);
     const { positions, indices } = mesh, r = this.ray, scratch = this.triangleHit;
     this.test = (tri, tMin, tMax) => (intersectTriangle(r, positions, indices, tri, tMin, tMax, scratch) ? scratch.t : Infinity);
   }
 
-  intersect(ray: Ray, trace?: Tracer<BihTraverseEvent>): Hit | null {
+  /** The nearest hit (ties at equal t: the lower triangle index); with `out`, written into it and returned. */
+  intersect(ray: Ray, out?: Hit): Hit | null {
+    return this.intersectTraced(ray, undefined, out);
+  }
+
+  /** intersect() with the walk's steps reported to `trace` (the traversal view). */
+  intersectTraced(ray: Ray, trace: Tracer<BihTraverseEvent> | undefined, out?: Hit): Hit | null {
     prepareRay(ray, this.ray);
     if (!traverseBih(this.tree, this.ray, this.test, false, this.stack, this.hit, trace)) return null;
-    // A later equal-t test may have overwritten the scratch: redo the winner for its u, v (same inputs, same result).
+    // A later equal-t test may have overwritten the scratch: redo the winner for its u, v (same inputs, same result;
+    // not counted in trianglesTested, since it repeats a test already counted).
     const { item, t } = this.hit;
     intersectTriangle(this.ray, this.mesh.positions, this.mesh.indices, item, t, t, this.triangleHit);
-    return { t, triangle: item, u: this.triangleHit.u, v: this.triangleHit.v };
+    const hit = out ?? { t: 0, triangle: 0, u: 0, v: 0 };
+    hit.t = t; hit.triangle = item; hit.u = this.triangleHit.u; hit.v = this.triangleHit.v;
+    return hit;
   }
 
   occluded(ray: Ray, trace?: Tracer<BihTraverseEvent>): boolean {
@@ -54,6 +67,16 @@ export class Bih implements RayAccelerator {
   stats(): BihStats {
     const s = this.tree.stats();
     return { ...s, bytes: s.bytes + stackBytes(this.stack), triangles: this.mesh.indices.length / 3 };
+  }
+
+  /** The work of every query since the build or resetCounters() (the stack counts it). */
+  counters(): QueryCounters {
+    const s = this.stack;
+    return { nodesVisited: s.nodesVisited, boxesTested: s.boxesTested, trianglesTested: s.trianglesTested };
+  }
+
+  resetCounters(): void {
+    this.stack.nodesVisited = 0; this.stack.boxesTested = 0; this.stack.trianglesTested = 0;
   }
 }
 
@@ -73,7 +96,8 @@ export class Bih2 {
   private readonly hit: BihHit = { item: -1, t: Infinity };
   private readonly test: BihItemTest;
 
-  constructor(scene: { segments: Segment2[] } | { boxes: Box2[] }, options: BihOptions = {}, buildTrace?: Tracer<BihBuildEvent>) {
+  constructor(scene: { segments: Segment2[] } | { boxes: Box2[] }, options?: BihOptions | null, buildTrace?: Tracer<BihBuildEvent>) {
+    const resolved = resolveOptions('bih', BIH_SCHEMA, options);
     const list: (Segment2 | Box2)[] | undefined = 'segments' in scene ? scene.segments : 'boxes' in scene ? scene.boxes : undefined;
     if (!Array.isArray(list)) throw new TypeError('scene must be { segments } or { boxes }');
     this.kind = 'segments' in scene ? 'segments' : 'boxes';
@@ -90,7 +114,7 @@ export class Bih2 {
       this.coords.set(values as number[], 4 * i);
       bounds.set([Math.min(values[0], values[2]), Math.min(values[1], values[3]), 0, Math.max(values[0], values[2]), Math.max(values[1], values[3]), 0], 6 * i);
     });
-    this.tree = buildBih(bounds, { ...pickOptions(options), axes: 2 }, buildTrace);
+    this.tree = buildBih(bounds, { ...resolved, axes: 2 }, buildTrace);
     this.stack = new BihStack(this.tree.maxDepth);
     const c = this.coords, r = this.ray;
     this.test = this.kind === 'segments'
@@ -128,15 +152,6 @@ export function raySegment2(r: PreparedRay, ax: number, ay: number, bx: number, 
   if (denom === 0) return Infinity;
   const t = ((ax - r.ox) * ey - (ay - r.oy) * ex) / denom;
   return t >= tMin && t <= tMax ? t : Infinity;
-}
-
-function pickOptions(options: BihOptions | Record<string, unknown>): BihOptions {
-  const o = (options ?? {}) as Record<string, unknown>;
-  const out: BihOptions = {};
-  if (o.maxLeafSize !== undefined) out.maxLeafSize = o.maxLeafSize as number;
-  if (o.maxDepth !== undefined) out.maxDepth = o.maxDepth as number;
-  if (o.emptySpaceRatio !== undefined) out.emptySpaceRatio = o.emptySpaceRatio as number;
-  return out;
 }
 
 function stackBytes(stack: BihStack): number {

@@ -17,14 +17,27 @@
  *
  * Termination: every item's centre lies in its node's candidate box, which
  * halves on every step; when the longest candidate extent can no longer be
- * halved (or the depth limit is reached), a leaf is made.
+ * halved (or the depth limit is reached), a leaf is made. Repeated halvings of
+ * a node whose items all fall on one side cost no sweep over the items: their
+ * centres' bounds, found once, say the side (10^5 copies of one triangle
+ * centred at 0 would otherwise sweep them some 3000 times).
+ *
+ * Memory: each item is in exactly one leaf, so the tree is linear in the
+ * items; the arrays are still counted against options.maxBytes before they
+ * are allocated (the items' boxes and centres, the growing node array, the
+ * finished buffer), as in every builder.
  */
 import type { Tracer } from '../trace';
-import { requireFinite, requireInteger } from '../errors';
-import { BIH_LEAF_FLAG, BIH_MAX_INDEX, BIH_NODE_BYTES, BihTree, float32Down, float32Up } from './tree';
+import { resolveOptions } from '../options';
+import { Budget } from '../budget';
+import { BIH_MAX_INDEX, BIH_NODE_BYTES, BIH_LEAF_FLAG, BihTree, float32Down, float32Up } from './tree';
+import { BIH_BUILD_SCHEMA } from './schema';
 
+/** The build's options; every one is declared (type, default, range, meaning) in schema.ts. */
 export interface BihBuildOptions {
   /** Make a leaf at this many items or fewer (default 2). */
+  leafSize?: number;
+  /** The former name of leafSize, an alias (give one of the two). */
   maxLeafSize?: number;
   /** Make a leaf at this depth (default 64: a 2^-64 candidate box is below any float32 feature). */
   maxDepth?: number;
@@ -32,6 +45,8 @@ export interface BihBuildOptions {
   axes?: 2 | 3;
   /** Make an empty-space cut when the empty slab is at least this fraction of the node's extent (default 0.25; Infinity: never). */
   emptySpaceRatio?: number;
+  /** The build's memory budget in bytes (default 256 MiB). */
+  maxBytes?: number;
 }
 
 export type BihBuildEvent =
@@ -48,18 +63,18 @@ export const bihBuildSource = 'src/core/bih/build.ts';
  * minZ, maxX, maxY, maxZ), finite, min <= max (a RangeError names the first
  * item that is not).
  */
-export function buildBih(itemBounds: Float64Array, options: BihBuildOptions = {}, trace?: Tracer<BihBuildEvent>): BihTree {
-  const maxLeafSize = requireInteger('options.maxLeafSize', options.maxLeafSize ?? 2, 1, 1 << 20);
-  const maxDepth = requireInteger('options.maxDepth', options.maxDepth ?? 64, 0, 1000);
-  const axes = options.axes ?? 3;
-  if (axes !== 2 && axes !== 3) throw new RangeError(`options.axes must be 2 or 3, got ${String(axes)}`);
-  const emptySpaceRatio = options.emptySpaceRatio ?? 0.25;
-  if (emptySpaceRatio !== Infinity) requireFinite('options.emptySpaceRatio', emptySpaceRatio);
+export function buildBih(itemBounds: Float64Array, options?: BihBuildOptions | null, trace?: Tracer<BihBuildEvent>): BihTree {
+  const o = resolveOptions('bih', BIH_BUILD_SCHEMA, options);
+  const leafSize = o.leafSize as number, maxDepth = o.maxDepth as number, axes = o.axes as 2 | 3;
+  const emptySpaceRatio = o.emptySpaceRatio as number;
   if (!(itemBounds instanceof Float64Array) || itemBounds.length % 6 !== 0) {
     throw new TypeError('itemBounds must be a Float64Array of 6 numbers an item');
   }
   const n = itemBounds.length / 6;
   if (n > BIH_MAX_INDEX) throw new RangeError(`a BIH holds at most ${BIH_MAX_INDEX} items, got ${n}`);
+  const budget = new Budget('bih', o.maxBytes as number, 'Raise options.leafSize or lower options.maxDepth');
+  // The items' boxes (made by the caller for this build), their order and their centres.
+  budget.take(itemBounds.byteLength + 4 * n + 24 * n, 'the items, their boxes and centres');
 
   const items = new Uint32Array(n);
   const centre = new Float64Array(3 * n);
@@ -70,7 +85,8 @@ export function buildBih(itemBounds: Float64Array, options: BihBuildOptions = {}
       if (!(itemBounds[6 * i + k] <= itemBounds[6 * i + 3 + k]) || !Number.isFinite(itemBounds[6 * i + k]) || !Number.isFinite(itemBounds[6 * i + 3 + k])) {
         throw new RangeError(`itemBounds: item ${i} has a non-finite or inverted ${'xyz'[k]} range [${itemBounds[6 * i + k]}, ${itemBounds[6 * i + 3 + k]}]`);
       }
-      centre[3 * i + k] = (itemBounds[6 * i + k] + itemBounds[6 * i + 3 + k]) / 2;
+      // Halves first: the same value as (min + max) / 2, and no overflow for boxes near the float64 limit.
+      centre[3 * i + k] = itemBounds[6 * i + k] / 2 + itemBounds[6 * i + 3 + k] / 2;
       scene[k] = Math.min(scene[k], itemBounds[6 * i + k]);
       scene[3 + k] = Math.max(scene[3 + k], itemBounds[6 * i + 3 + k]);
     }
@@ -78,12 +94,16 @@ export function buildBih(itemBounds: Float64Array, options: BihBuildOptions = {}
   if (n === 0) scene.fill(0);
 
   // Node words grow in a Uint32Array (doubling), copied into the tree's buffer at the end. New nodes are all zeros.
+  budget.take(4 * 3 * 64, 'the nodes');
   let words = new Uint32Array(3 * 64);
   let nodeCount = 1;
   const newPair = (): number => {
     if (3 * (nodeCount + 2) > words.length) {
+      // The old and the new array both live while the nodes are copied.
+      budget.take(2 * words.byteLength, 'the nodes');
       const grown = new Uint32Array(2 * words.length);
       grown.set(words);
+      budget.give(words.byteLength);
       words = grown;
     }
     nodeCount += 2;
@@ -108,6 +128,7 @@ export function buildBih(itemBounds: Float64Array, options: BihBuildOptions = {}
   // then the node's interval box) a task. Depth-first with the left child on top leaves at most one pending task a
   // level, so maxDepth + 2 slots suffice.
   const capacity = maxDepth + 2;
+  budget.take(capacity * (16 + 96), 'the stack of nodes to build');
   const taskInts = new Int32Array(4 * capacity), taskBoxes = new Float64Array(12 * capacity);
   const grid = new Float64Array(6), box = new Float64Array(6); // the current task's two boxes
   let top = 0;
@@ -117,6 +138,22 @@ export function buildBih(itemBounds: Float64Array, options: BihBuildOptions = {}
     taskBoxes.set(box, 12 * top + 6);
     return 12 * top++; // where the pushed task's boxes start, to adjust them
   };
+  // The centres' bounds (min xyz, max xyz) and the boxes' bounds of items[start..end).
+  const centreBounds = new Float64Array(6), itemBox = new Float64Array(6);
+  const boundsOf = (start: number, end: number) => {
+    centreBounds.set([Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity]);
+    itemBox.set(centreBounds);
+    for (let i = start; i < end; i++) {
+      const item = items[i];
+      for (let k = 0; k < 3; k++) {
+        const c = centre[3 * item + k];
+        if (c < centreBounds[k]) centreBounds[k] = c;
+        if (c > centreBounds[3 + k]) centreBounds[3 + k] = c;
+        if (itemBounds[6 * item + k] < itemBox[k]) itemBox[k] = itemBounds[6 * item + k];
+        if (itemBounds[6 * item + 3 + k] > itemBox[3 + k]) itemBox[3 + k] = itemBounds[6 * item + 3 + k];
+      }
+    }
+  };
   grid.set(scene); box.set(scene);
   push(0, 0, n, 0);
   while (top > 0) {
@@ -125,24 +162,32 @@ export function buildBih(itemBounds: Float64Array, options: BihBuildOptions = {}
     grid.set(taskBoxes.subarray(12 * top, 12 * top + 6));
     box.set(taskBoxes.subarray(12 * top + 6, 12 * top + 12));
     if (depth > treeDepth) treeDepth = depth;
-    if (end - start <= maxLeafSize || depth >= maxDepth) { makeLeaf(node, start, end, depth); continue; }
+    if (end - start <= leafSize || depth >= maxDepth) { makeLeaf(node, start, end, depth); continue; }
     let done = false;
+    // Once a pass finds every item on one side: the bounds of the items' centres and boxes, so later passes need no sweep.
+    let bounded = false;
     // Repeat the split in the non-empty half until both sides get items (bounded: each pass halves the candidate box).
     for (let pass = 0; pass < 3 * 1100 && !done; pass++) {
       let axis = 0;
       for (let k = 1; k < axes; k++) if (grid[3 + k] - grid[k] > grid[3 + axis] - grid[axis]) axis = k;
-      const split = (grid[axis] + grid[3 + axis]) / 2;
+      const split = grid[axis] / 2 + grid[3 + axis] / 2; // halves first: no overflow near the float64 limit
       if (!(split > grid[axis] && split < grid[3 + axis])) break; // the candidate box cannot be halved any more
-      // Partition in place by centre: [start, mid) left of the plane, [mid, end) right.
-      let mid = start;
-      for (let i = start; i < end; i++) {
-        if (centre[3 * items[i] + axis] < split) { const t = items[i]; items[i] = items[mid]; items[mid] = t; mid++; }
+      let mid = start, clipL = -Infinity, clipR = Infinity;
+      if (bounded && centreBounds[3 + axis] < split) {
+        mid = end; clipL = itemBox[3 + axis]; // every centre left of the plane
+      } else if (bounded && centreBounds[axis] >= split) {
+        clipR = itemBox[axis]; // every centre right of it
+      } else {
+        // Partition in place by centre: [start, mid) left of the plane, [mid, end) right.
+        for (let i = start; i < end; i++) {
+          if (centre[3 * items[i] + axis] < split) { const t = items[i]; items[i] = items[mid]; items[mid] = t; mid++; }
+        }
+        for (let i = start; i < mid; i++) clipL = Math.max(clipL, itemBounds[6 * items[i] + 3 + axis]);
+        for (let i = mid; i < end; i++) clipR = Math.min(clipR, itemBounds[6 * items[i] + axis]);
       }
-      let clipL = -Infinity, clipR = Infinity;
-      for (let i = start; i < mid; i++) clipL = Math.max(clipL, itemBounds[6 * items[i] + 3 + axis]);
-      for (let i = mid; i < end; i++) clipR = Math.min(clipR, itemBounds[6 * items[i] + axis]);
 
       if (mid === start || mid === end) {
+        if (!bounded) { boundsOf(start, end); bounded = true; }
         const side = mid === end ? 'left' : 'right';
         // Items all on one side: is the slab between them and the node's interval worth cutting off?
         const extent = box[3 + axis] - box[axis];
@@ -182,6 +227,7 @@ export function buildBih(itemBounds: Float64Array, options: BihBuildOptions = {}
     if (!done) makeLeaf(node, start, end, depth);
   }
 
+  budget.take(nodeCount * BIH_NODE_BYTES, 'the finished tree');
   const buffer = new ArrayBuffer(nodeCount * BIH_NODE_BYTES);
   new Uint32Array(buffer).set(words.subarray(0, 3 * nodeCount));
   return new BihTree(buffer, nodeCount, items, scene, axes, treeDepth);

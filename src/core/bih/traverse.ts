@@ -48,6 +48,14 @@ export class BihStack {
   readonly tFar: Float64Array;
   /** The ray by axis: origin 0..2, direction 3..5, 1 / direction 6..8 (indexable by the node's axis). */
   readonly ray = new Float64Array(9);
+  /**
+   * The work of every traversal with this stack (QueryCounters): nodes entered
+   * (inner and leaf), box tests (the scene box, one a ray: a node tests planes)
+   * and item tests (triangles, or the segments and boxes of a 2D scene).
+   */
+  nodesVisited = 0;
+  boxesTested = 0;
+  trianglesTested = 0;
   constructor(depth: number) {
     this.node = new Int32Array(depth + 1);
     this.tNear = new Float64Array(depth + 1);
@@ -74,6 +82,7 @@ export function traverseBih(
   const b = tree.bounds;
   // The root's interval is where the ray is inside the scene box: a BIH node bounds only one axis, so without the
   // exit t a ray leaving the scene through the top would still "reach" every child across the x and z planes.
+  stack.boxesTested++;
   const entry = slabEntry(r, b[0], b[1], b[2], b[3], b[4], b[5], r.tMin, r.tMax);
   if (entry === Infinity || tree.nodeCount === 0) return false;
   const exit = slabExit(r, b[0], b[1], b[2], b[3], b[4], b[5], r.tMin, r.tMax);
@@ -85,6 +94,7 @@ export function traverseBih(
   while (true) {
     // Down to a leaf, pushing the far child wherever both children are live.
     while (node !== -1 && words[3 * node] >>> 30 !== 3) {
+      stack.nodesVisited++;
       const axis = words[3 * node] >>> 30, left = words[3 * node] & 0x3fffffff;
       const clipL = clips[3 * node + 1], clipR = clips[3 * node + 2];
       trace?.({ step: 'visit', node, axis, clipL, clipR, gap: clipR - clipL, tNear, tFar, stack: copyStack(stack, top) }); // @step visit
@@ -111,10 +121,12 @@ export function traverseBih(
       else node = -1;
     }
     if (node !== -1) {
+      stack.nodesVisited++;
       const start = words[3 * node] & 0x3fffffff, count = words[3 * node + 1];
       trace?.({ step: 'leaf-test', node, items: Array.from(tree.items.subarray(start, start + count)), tNear, tFar }); // @step leaf-test
       for (let i = start; i < start + count; i++) {
         const item = tree.items[i];
+        stack.trianglesTested++;
         const t = test(item, r.tMin, best);
         if (t < best || (t === best && t !== Infinity && (bestItem === -1 || item < bestItem))) {
           best = t; bestItem = item;
@@ -137,9 +149,12 @@ export function traverseBih(
   return bestItem !== -1;
 }
 
-/** A larger t (for an interval's end): rounding can only make a child look longer. */
+/**
+ * A larger t (for an interval's end): rounding can only make a child look longer. A t behind the origin (a ray
+ * with tMin < 0) is divided, which moves it up towards zero: scaling it up would shrink the interval instead.
+ */
 function widen(t: number): number { return t > 0 ? t * SLAB_FAR_SCALE : t / SLAB_FAR_SCALE; }
-/** A smaller t (for an interval's start). */
+/** A smaller t (for an interval's start): the mirror of widen, for t of either sign. */
 function narrow(t: number): number { return t > 0 ? t / SLAB_FAR_SCALE : t * SLAB_FAR_SCALE; }
 
 function copyStack(stack: BihStack, top: number): BihStackEntry[] {

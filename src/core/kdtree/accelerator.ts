@@ -4,7 +4,7 @@
  * z = 0. Both use the same build and the same traversal; only the leaf test
  * differs.
  */
-import type { Hit, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
+import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
 import type { Tracer } from '../trace';
 import { emptyPreparedRay, prepareRay, slabEntry, type PreparedRay } from '../geometry/ray';
 import { intersectTriangle, type TriangleHit } from '../geometry/triangle';
@@ -14,6 +14,8 @@ import { boxPrimitives2, meshPrimitives, segmentPrimitives2, type KdPrimitives }
 import type { KdBuildOptions } from './options';
 import type { KdBuildEvent } from './builder';
 import { buildKdTree } from './build';
+import { resolveOptions } from '../options';
+import { KDTREE_SCHEMA } from './schema';
 import { KdTraversalScratch, emptyKdHit, traverseKd, type KdLeafTest, type KdTraversalEvent } from './traverse';
 
 export class KdTreeAccelerator implements RayAccelerator {
@@ -24,7 +26,7 @@ export class KdTreeAccelerator implements RayAccelerator {
   private readonly result = emptyKdHit();
   private readonly test: KdLeafTest;
 
-  constructor(mesh: TriangleMesh, options?: KdBuildOptions | Record<string, unknown>, trace?: Tracer<KdBuildEvent>) {
+  constructor(mesh: TriangleMesh, options?: KdBuildOptions | Record<string, unknown> | null, trace?: Tracer<KdBuildEvent>) {
     const prims = meshPrimitives(mesh);
     this.mesh = mesh;
     this.tree = buildKdTree(prims, options, trace);
@@ -33,10 +35,18 @@ export class KdTreeAccelerator implements RayAccelerator {
     this.test = (prim, r, tMin, tMax, out) => intersectTriangle(r, positions, indices, prim, tMin, tMax, out);
   }
 
-  intersect(ray: Ray, trace?: Tracer<KdTraversalEvent>): Hit | null {
+  /** The nearest hit (ties at equal t: the lower triangle index); with `out`, written into it and returned. */
+  intersect(ray: Ray, out?: Hit): Hit | null {
+    return this.intersectTraced(ray, undefined, out);
+  }
+
+  /** intersect() with the walk's steps reported to `trace` (the traversal view). */
+  intersectTraced(ray: Ray, trace: Tracer<KdTraversalEvent> | undefined, out?: Hit): Hit | null {
     const r = prepareRay(ray, this.prepared);
     if (!traverseKd(this.tree, r, this.test, false, this.result, this.scratch, trace)) return null;
-    return { t: this.result.t, triangle: this.result.prim, u: this.result.u, v: this.result.v };
+    const hit = out ?? { t: 0, triangle: 0, u: 0, v: 0 };
+    hit.t = this.result.t; hit.triangle = this.result.prim; hit.u = this.result.u; hit.v = this.result.v;
+    return hit;
   }
 
   occluded(ray: Ray, trace?: Tracer<KdTraversalEvent>): boolean {
@@ -46,6 +56,16 @@ export class KdTreeAccelerator implements RayAccelerator {
 
   stats(): StructureStats {
     return this.tree.stats();
+  }
+
+  /** The work of every query since the build or resetCounters(): the scratch counts it. */
+  counters(): QueryCounters {
+    const s = this.scratch;
+    return { nodesVisited: s.nodesVisited, boxesTested: s.boxesTested, trianglesTested: s.trianglesTested };
+  }
+
+  resetCounters(): void {
+    this.scratch.resetCounters();
   }
 }
 
@@ -68,7 +88,9 @@ export class KdScene2 {
   private readonly result = emptyKdHit();
   private readonly test: KdLeafTest;
 
-  constructor(scene: { boxes: Box2[] } | { segments: Segment2[] }, options?: KdBuildOptions, trace?: Tracer<KdBuildEvent>) {
+  constructor(scene: { boxes: Box2[] } | { segments: Segment2[] }, options?: KdBuildOptions | null, trace?: Tracer<KdBuildEvent>) {
+    // Checked before the spread below, which would turn 5 or 'x' into {} without a word.
+    resolveOptions('kdtree', KDTREE_SCHEMA, options);
     if ('boxes' in scene) {
       this.kind = 'boxes';
       this.primitives = boxPrimitives2(scene.boxes);

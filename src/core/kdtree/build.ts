@@ -22,7 +22,7 @@ export const kdBuildSources: Record<KdStrategy, string> = {
   vvh: kdBuildVvhSource,
 };
 
-export function buildKdTree(prims: KdPrimitives, options?: KdBuildOptions | Record<string, unknown>, trace?: Tracer<KdBuildEvent>): KdTree {
+export function buildKdTree(prims: KdPrimitives, options?: KdBuildOptions | Record<string, unknown> | null, trace?: Tracer<KdBuildEvent>): KdTree {
   const opts = resolveKdOptions(options, prims.count, prims.dims, cellToAABB(boundsOf(prims)));
   return buildWith(prims, opts, trace);
 }

@@ -26,7 +26,7 @@ export function buildBinned(prims: KdPrimitives, opts: ResolvedKdOptions, trace?
   const bins = opts.bins;
   const startBins = new Uint32Array(bins), endBins = new Uint32Array(bins);
   while (stack.length > 0) {
-    const item = stack.pop()!;
+    const item = builder.next(stack);
     const { node, path, count, cell, depth } = item;
     trace?.({ step: 'node', node, path, depth, cell: cellToAABB(cell), count }); // @step node
     let reason: KdLeafReason | null = count <= opts.leafSize ? 'small' : depth >= opts.maxDepth ? 'depth' : null;

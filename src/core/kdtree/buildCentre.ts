@@ -20,7 +20,7 @@ export function buildCentre(prims: KdPrimitives, opts: ResolvedKdOptions, trace?
   const builder = new KdTreeBuilder(prims, opts);
   const stack: KdWorkItem[] = [builder.root()];
   while (stack.length > 0) {
-    const item = stack.pop()!;
+    const item = builder.next(stack);
     const { node, path, count, cell, depth } = item;
     trace?.({ step: 'node', node, path, depth, cell: cellToAABB(cell), count }); // @step node
     let reason: KdLeafReason | null = count <= opts.leafSize ? 'small' : depth >= opts.maxDepth ? 'depth' : null;

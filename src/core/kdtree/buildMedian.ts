@@ -24,13 +24,14 @@ export function buildMedian(prims: KdPrimitives, opts: ResolvedKdOptions, trace?
   const builder = new KdTreeBuilder(prims, opts);
   const stack: KdWorkItem[] = [builder.root()];
   while (stack.length > 0) {
-    const item = stack.pop()!;
+    const item = builder.next(stack);
     const { node, path, count, cell, depth } = item;
     trace?.({ step: 'node', node, path, depth, cell: cellToAABB(cell), count }); // @step node
     let reason: KdLeafReason | null = count <= opts.leafSize ? 'small' : depth >= opts.maxDepth ? 'depth' : null;
     let axis = 0, split = 0, cost = Infinity, nLeft = 0, nRight = 0;
     if (reason === null) {
       axis = widestCentreAxis(item, opts.dims);
+      builder.temporary(8 * count, 'the sorted centres of a cell');
       const centres = new Float64Array(count);
       for (let i = 0; i < count; i++) centres[i] = (item.boxes[6 * i + axis] + item.boxes[6 * i + 3 + axis]) / 2;
       centres.sort();

@@ -58,10 +58,10 @@ export function buildSah(prims: KdPrimitives, opts: ResolvedKdOptions, trace?: T
   const root = builder.root();
   // Sort the events once, here at the root; every node below only filters and merges.
   const [rootPos, rootMeta] = eventsOf(root.boxes, root.count, opts.dims, identityMap(root.count), builder.chunks);
-  const order = sortedOrder(rootPos, rootMeta);
-  const stack: SahWorkItem[] = [{ ...root, eventPos: gather(rootPos, order), eventMeta: gather(rootMeta, order) }];
+  const order = sortedOrder(rootPos, rootMeta, builder.chunks);
+  const stack: SahWorkItem[] = [{ ...root, eventPos: gather(rootPos, order, builder.chunks), eventMeta: gather(rootMeta, order, builder.chunks) }];
   while (stack.length > 0) {
-    const item = stack.pop()!;
+    const item = builder.next(stack);
     const { node, path, count, cell, depth } = item;
     trace?.({ step: 'node', node, path, depth, cell: cellToAABB(cell), count }); // @step node
     let reason: KdLeafReason | null = count <= opts.leafSize ? 'small' : depth >= opts.maxDepth ? 'depth' : null;
@@ -165,12 +165,12 @@ function splitEvents(item: SahWorkItem, sides: Uint8Array, leftBoxes: Float64Arr
   const { count, eventPos, eventMeta } = item;
   // Local indices of each reference in the children, in the order partition() used.
   const leftMap = chunks.int32(count).fill(-1), rightMap = chunks.int32(count).fill(-1);
-  let nl = 0, nr = 0;
-  const straddlersLeft: number[] = [], straddlersRight: number[] = [];
+  let nl = 0, nr = 0, ns = 0;
+  const straddlersLeft = chunks.uint32(count), straddlersRight = chunks.uint32(count);
   for (let i = 0; i < count; i++) {
     if (sides[i] !== SIDE_RIGHT) leftMap[i] = nl++;
     if (sides[i] !== SIDE_LEFT) rightMap[i] = nr++;
-    if (sides[i] === SIDE_BOTH) { straddlersLeft.push(leftMap[i]); straddlersRight.push(rightMap[i]); }
+    if (sides[i] === SIDE_BOTH) { straddlersLeft[ns] = leftMap[i]; straddlersRight[ns++] = rightMap[i]; }
   }
   // One-sided primitives keep their events, which stay in sorted order.
   let keptLeft = 0, keptRight = 0;
@@ -189,13 +189,13 @@ function splitEvents(item: SahWorkItem, sides: Uint8Array, leftBoxes: Float64Arr
     else if (side === SIDE_RIGHT) { rPos[r] = eventPos[e]; rMeta[r++] = ((rightMap[ref] << 4) | (eventMeta[e] & 15)) >>> 0; }
   }
   return [
-    mergeEvents(lPos, lMeta, ...sortedEventsOf(leftBoxes, straddlersLeft, dims, chunks), chunks),
-    mergeEvents(rPos, rMeta, ...sortedEventsOf(rightBoxes, straddlersRight, dims, chunks), chunks),
+    mergeEvents(lPos, lMeta, ...sortedEventsOf(leftBoxes, straddlersLeft.subarray(0, ns), dims, chunks), chunks),
+    mergeEvents(rPos, rMeta, ...sortedEventsOf(rightBoxes, straddlersRight.subarray(0, ns), dims, chunks), chunks),
   ];
 }
 
 /** The events of the boxes of the listed local references, sorted. */
-function sortedEventsOf(boxes: Float64Array, refs: number[], dims: number, chunks: Chunks): [Float64Array, Uint32Array] {
+function sortedEventsOf(boxes: Float64Array, refs: Uint32Array, dims: number, chunks: Chunks): [Float64Array, Uint32Array] {
   const [pos, meta] = eventsOf(boxes, refs.length, dims, refs, chunks);
   if (pos.length <= 32) {
     // Few straddlers (the usual case): an insertion sort in place beats an index sort.
@@ -207,8 +207,8 @@ function sortedEventsOf(boxes: Float64Array, refs: number[], dims: number, chunk
     }
     return [pos, meta];
   }
-  const order = sortedOrder(pos, meta);
-  return [gather(pos, order), gather(meta, order)];
+  const order = sortedOrder(pos, meta, chunks);
+  return [gather(pos, order, chunks), gather(meta, order, chunks)];
 }
 
 /** Events of `n` references; reference j has local index refs[j] and its box at boxes[6 * refs[j]]. */
@@ -238,14 +238,14 @@ function before(posA: number, metaA: number, posB: number, metaB: number): numbe
   return ((metaA & 12) - (metaB & 12)) || (posA - posB) || ((metaA & 3) - (metaB & 3));
 }
 
-function sortedOrder(pos: Float64Array, meta: Uint32Array): Uint32Array {
-  const order = new Uint32Array(pos.length);
+function sortedOrder(pos: Float64Array, meta: Uint32Array, chunks: Chunks): Uint32Array {
+  const order = chunks.uint32(pos.length);
   for (let i = 0; i < order.length; i++) order[i] = i;
   return order.sort((a, b) => before(pos[a], meta[a], pos[b], meta[b]));
 }
 
-function gather<T extends Float64Array | Uint32Array>(values: T, order: Uint32Array): T {
-  const out = new (values.constructor as new (n: number) => T)(order.length);
+function gather<T extends Float64Array | Uint32Array>(values: T, order: Uint32Array, chunks: Chunks): T {
+  const out = (values instanceof Float64Array ? chunks.float64(order.length) : chunks.uint32(order.length)) as T;
   for (let i = 0; i < order.length; i++) out[i] = values[order[i]];
   return out;
 }

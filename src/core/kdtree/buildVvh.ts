@@ -28,7 +28,7 @@ export function buildVvh(prims: KdPrimitives, opts: ResolvedKdOptions, trace?: T
   const stack: KdWorkItem[] = [builder.root()];
   const R = opts.radius;
   while (stack.length > 0) {
-    const item = stack.pop()!;
+    const item = builder.next(stack);
     const { node, path, count, cell, depth } = item;
     trace?.({ step: 'node', node, path, depth, cell: cellToAABB(cell), count }); // @step node
     let reason: KdLeafReason | null = count <= opts.leafSize ? 'small' : depth >= opts.maxDepth ? 'depth' : null;
@@ -36,6 +36,7 @@ export function buildVvh(prims: KdPrimitives, opts: ResolvedKdOptions, trace?: T
     const grownVolume = grown(cell, opts.dims, R, -1, 0, 0);
     for (let axis = 0; reason === null && axis < opts.dims; axis++) {
       if (!(cell[axis] < cell[3 + axis])) continue;
+      builder.temporary(8 * count, 'the sorted centres of a cell');
       const centres = new Float64Array(count);
       for (let i = 0; i < count; i++) centres[i] = (item.boxes[6 * i + axis] + item.boxes[6 * i + 3 + axis]) / 2;
       centres.sort();

@@ -21,6 +21,7 @@ import { KdTree, innerWord, leafWord } from './layout';
 import type { KdPrimitives } from './primitives';
 import { cellMeasure, type ResolvedKdOptions } from './options';
 import { Chunks } from '../chunks';
+import { Budget } from '../budget';
 
 export type KdLeafReason = 'small' | 'depth' | 'cost' | 'no-split' | 'precision';
 
@@ -56,55 +57,151 @@ export interface KdPartition {
   right: { refs: Uint32Array; boxes: Float64Array; count: number };
 }
 
+/** A work item's object and its arrays' headers, on top of their elements (an estimate of V8's sizes). */
+const ITEM_OVERHEAD_BYTES = 512;
+
+/** The bytes a work item holds: its references, clipped boxes, cell and (SAH) event lists. */
+function itemBytes(item: KdWorkItem & { eventPos?: Float64Array; eventMeta?: Uint32Array }): number {
+  return ITEM_OVERHEAD_BYTES + item.refs.byteLength + item.boxes.byteLength + item.cell.byteLength
+    + (item.eventPos?.byteLength ?? 0) + (item.eventMeta?.byteLength ?? 0);
+}
+
+/** The build's chunks, each piece counted in the budget before it is handed out. */
+class BudgetedChunks extends Chunks {
+  constructor(private readonly budget: Budget) { super(); }
+  override float64(length: number): Float64Array { this.budget.take(8 * length, WORK_LIST); return super.float64(length); }
+  override uint32(length: number): Uint32Array { this.budget.take(4 * length, WORK_LIST); return super.uint32(length); }
+  override int32(length: number): Int32Array { this.budget.take(4 * length, WORK_LIST); return super.int32(length); }
+  override uint8(length: number): Uint8Array { this.budget.take(length, WORK_LIST); return super.uint8(length); }
+}
+
+const WORK_LIST = 'the list of cells still to split (their references and clipped boxes)';
+
+/** A typed array that grows by doubling; the builder counts its capacity. */
+class Growing<T extends Uint32Array | Float64Array> {
+  data: T;
+  length = 0;
+  constructor(private readonly make: new (length: number) => T, private readonly builder: KdTreeBuilder, private readonly what: string) {
+    this.data = new make(0);
+  }
+
+  push(value: number): void {
+    if (this.length === this.data.length) {
+      // Old and new arrays both live while the elements are copied: count the new one before making it.
+      const length = Math.max(64, 2 * this.data.length);
+      this.builder.grew(length * this.data.BYTES_PER_ELEMENT, this.data.byteLength, this.what);
+      const grown = new this.make(length);
+      grown.set(this.data);
+      this.data = grown;
+    }
+    this.data[this.length++] = value;
+  }
+
+  view(): T {
+    return this.data.subarray(0, this.length) as T;
+  }
+}
+
 export class KdTreeBuilder {
-  private readonly flags: number[] = [0];
-  private readonly splits: number[] = [0];
-  private readonly leafTable: number[] = [];
-  private readonly primIndices: number[] = [];
+  private readonly flags = new Growing(Uint32Array, this, 'the nodes');
+  private readonly splits = new Growing(Float64Array, this, 'the split planes');
+  private readonly leafTable = new Growing(Uint32Array, this, 'the leaf table');
+  private readonly primIndices = new Growing(Uint32Array, this, 'the references of the leaves');
   private readonly opts: ResolvedKdOptions;
   private readonly prims: KdPrimitives;
   readonly rootCell: Float64Array;
+  /**
+   * options.maxBytes: the tree's arrays, the cells waiting on the stack and each
+   * node's temporaries are counted before they are allocated, so a scene whose
+   * references multiply (long slivers through one point) stops with a RangeError
+   * instead of aborting Node. (Chunks may keep a partly used chunk of each kind
+   * alive beyond the pieces counted.)
+   */
+  readonly budget: Budget;
   /** Where the build's per-node arrays come from; dropped with the builder. */
-  readonly chunks = new Chunks();
+  readonly chunks: Chunks;
+  /** Bytes of the tree's growing arrays (their capacity). */
+  private treeBytes = 0;
+  /** Bytes of the work items on the stack and of the one being split. */
+  private queued = 0;
+  private current: KdWorkItem | null = null;
+  /** The stack's length after the last pop: items above it were pushed by the current node. */
+  private base = 0;
 
   constructor(prims: KdPrimitives, opts: ResolvedKdOptions) {
     this.prims = prims;
     this.opts = opts;
+    this.budget = new Budget('kd-tree', opts.maxBytes,
+      'Raise options.leafSize, lower options.maxDepth or use options.strategy \'sah\' (it stops where splitting does not pay)');
+    this.chunks = new BudgetedChunks(this.budget);
     this.rootCell = boundsOf(prims);
+    this.flags.push(0);
+    this.splits.push(0);
   }
 
   /** The root's work item: every primitive, its box unclipped (it lies inside the root cell). */
   root(): KdWorkItem {
     const n = this.prims.count;
+    this.budget.take(52 * n, 'the references of the root');
     const refs = new Uint32Array(n);
     for (let i = 0; i < n; i++) refs[i] = i;
     return { node: 0, depth: 0, path: '', cell: this.rootCell.slice(), count: n, refs, boxes: this.prims.bounds.slice() };
   }
 
+  /**
+   * Takes the next work item off the stack (instead of stack.pop()). The node
+   * done before it is settled in the budget: its own arrays and temporaries are
+   * garbage now, while the children it pushed keep theirs.
+   */
+  next<T extends KdWorkItem>(stack: T[]): T {
+    for (let i = this.base; i < stack.length; i++) this.queued += itemBytes(stack[i]);
+    if (this.current !== null) this.queued -= itemBytes(this.current);
+    const item = stack.pop()!;
+    this.current = item;
+    this.base = stack.length;
+    this.budget.used = this.treeBytes + this.queued;
+    this.budget.check(0, WORK_LIST);
+    return item;
+  }
+
+  /** Counts a temporary of `bytes` (a sort buffer of one node): it is given back when the next node is taken. */
+  temporary(bytes: number, what: string): void {
+    this.budget.take(bytes, what);
+  }
+
+  /** A growing array went from `oldBytes` to `newBytes` (called by Growing). */
+  grew(newBytes: number, oldBytes: number, what: string): void {
+    this.budget.take(newBytes, what);
+    this.budget.give(oldBytes);
+    this.treeBytes += newBytes - oldBytes;
+  }
+
   /** Turns `node` into an inner node and allocates its two children; returns the left child's index. */
   makeInner(node: number, axis: number, split: number): number {
     const left = this.flags.length;
-    this.flags.push(0, 0);
-    this.splits.push(0, 0);
-    this.flags[node] = innerWord(axis, left);
-    this.splits[node] = split;
+    this.flags.push(0); this.flags.push(0);
+    this.splits.push(0); this.splits.push(0);
+    this.flags.data[node] = innerWord(axis, left);
+    this.splits.data[node] = split;
     return left;
   }
 
   /** Turns `node` into a leaf holding refs[0..count). */
   makeLeaf(node: number, refs: ArrayLike<number>, count: number): void {
     const leaf = this.leafTable.length / 2;
-    this.leafTable.push(this.primIndices.length, count);
+    this.leafTable.push(this.primIndices.length);
+    this.leafTable.push(count);
     for (let i = 0; i < count; i++) this.primIndices.push(refs[i]);
-    this.flags[node] = leafWord(leaf);
-    this.splits[node] = 0;
+    this.flags.data[node] = leafWord(leaf);
+    this.splits.data[node] = 0;
   }
 
   finish(): KdTree {
+    const nodeCount = this.flags.length, leafCount = this.leafTable.length / 2, referenceCount = this.primIndices.length;
+    this.budget.take(nodeCount * (this.opts.precision === 'float32' ? 8 : 16) + leafCount * 8 + referenceCount * 4, 'the finished tree');
     const tree = new KdTree({
-      nodeCount: this.flags.length, flagDimAndOffset: this.flags, split: this.splits,
-      leafTable: this.leafTable, leafCount: this.leafTable.length / 2,
-      primIndices: this.primIndices, referenceCount: this.primIndices.length,
+      nodeCount, flagDimAndOffset: this.flags.view(), split: this.splits.view(),
+      leafTable: this.leafTable.view(), leafCount, primIndices: this.primIndices.view(), referenceCount,
     }, this.opts.precision, this.opts.dims, cellToAABB(this.rootCell), this.prims.count);
     computeStats(tree, this.rootCell, this.opts);
     return tree;

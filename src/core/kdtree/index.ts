@@ -26,3 +26,4 @@ export { buildKdPointTree, type KdPointTree } from './points';
 export { kNearest, KD_KNN_STEPS, kdKnnSource, type KdKnnEvent, type KdKnnStep, type KnnResult } from './knn';
 export { radiusSearch, KD_RADIUS_STEPS, kdRadiusSource, type KdRadiusEvent, type KdRadiusStep } from './radius';
 export { kdLectureExample, type KdLectureExample } from './lectureExample';
+export { KDTREE_SCHEMA } from './schema';

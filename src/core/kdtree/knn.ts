@@ -9,11 +9,19 @@
  * The pruning is exact in floating point: a point p beyond the plane has
  * |p[axis] - q[axis]| >= |split - q[axis]|, and rounding of a subtraction and
  * a square is monotone, so its computed distance² is never below the plane's.
+ *
+ * Distances are measured in the oracle's units (brute/points.ts): everything
+ * is first scaled by f = 2^s, chosen from the largest magnitude of the points
+ * and the query, so no square overflows or underflows at 1e160 or 1e-170; the
+ * tree's planes (in frame units, see points.ts) by 2^(s - frame). Both are
+ * exact, and the trace reports distances² in the points' own units.
  */
 import type { TraceEvent, Tracer } from '../trace';
 import { requireInteger } from '../errors';
+import { powerOfTwo } from '../geometry/range';
+import { distanceExponent, scaledDistance2 } from '../brute/points';
 import { LEAF_FLAG, MAX_OFFSET } from './layout';
-import { distance2, queryPoint, type KdPointTree } from './points';
+import { queryPoint, type KdPointTree } from './points';
 
 export const KD_KNN_STEPS = ['descend', 'leaf-scan', 'pop', 'prune', 'done'] as const;
 export type KdKnnStep = (typeof KD_KNN_STEPS)[number];
@@ -40,13 +48,17 @@ export function kNearest(pt: KdPointTree, query: number[], k: number, trace?: Tr
   const { tree, points } = pt;
   const [qx, qy, qz] = queryPoint('query', query, points.dims);
   requireInteger('k', k, 1, 2 ** 31);
-  const q = [qx, qy, qz];
+  // The unit of this query's distances: f = 2^s; a plane (frame units) times planeScale is in the same unit.
+  const s = distanceExponent(pt.largest, qx, qy, qz), f = powerOfTwo(s), planeScale = powerOfTwo(s - pt.frame);
+  const fx = qx * f, fy = qy * f, fz = qz * f;
+  const q = [fx, fy, fz];
+  const user2 = (d2: number) => d2 / f / f; // for the trace: back to the points' units
   const limit = Math.min(k, points.count);
   const heap = new MaxHeap(limit);
   const { flags, splits, wordsPerNode, leafTable, primIndices } = tree;
   const stackNode: number[] = [0], stackBound: number[] = [0];
   const event = (step: KdKnnStep, node: number, bound: number): KdKnnEvent => ({
-    step, node, path: tree.pathOf(node), bound, best: heap.sorted().map((e) => e.index), worst2: heap.worst(),
+    step, node, path: tree.pathOf(node), bound: user2(bound), best: heap.sorted().map((e) => e.index), worst2: user2(heap.worst()),
     stack: stackNode.map((n) => tree.pathOf(n)),
   });
   while (stackNode.length > 0 && limit > 0) {
@@ -60,7 +72,7 @@ export function kNearest(pt: KdPointTree, query: number[], k: number, trace?: Tr
     let word = flags[node * wordsPerNode];
     while ((word & LEAF_FLAG) === 0) {
       const axis = word & 3, left = (word >>> 2) & MAX_OFFSET;
-      const diff = q[axis] - splits[2 * node + 1];
+      const diff = q[axis] - splits[2 * node + 1] * planeScale;
       // Go to the query's side; the other side is at least diff² away.
       stackNode.push(diff < 0 ? left + 1 : left);
       stackBound.push(Math.max(bound, diff * diff));
@@ -71,13 +83,13 @@ export function kNearest(pt: KdPointTree, query: number[], k: number, trace?: Tr
     const leaf = (word >>> 2) & MAX_OFFSET;
     for (let i = leafTable[2 * leaf], end = i + leafTable[2 * leaf + 1]; i < end; i++) {
       const p = primIndices[i];
-      heap.offer(distance2(points.xyz, p, qx, qy, qz), p);
+      heap.offer(scaledDistance2(points.xyz, p, f, fx, fy, fz), p);
     }
     trace?.(event('leaf-scan', node, bound)); // @step leaf-scan
   }
   const result = heap.sorted();
-  trace?.({ step: 'done', node: 0, path: '', bound: 0, best: result.map((e) => e.index), worst2: heap.worst(), stack: [] }); // @step done
-  return { indices: result.map((e) => e.index), distances: result.map((e) => Math.sqrt(e.d2)) };
+  trace?.({ step: 'done', node: 0, path: '', bound: 0, best: result.map((e) => e.index), worst2: user2(heap.worst()), stack: [] }); // @step done
+  return { indices: result.map((e) => e.index), distances: result.map((e) => Math.sqrt(e.d2) / f) };
 }
 
 /** A binary max-heap of the k best (distance², index) pairs; the root is the worst kept. */

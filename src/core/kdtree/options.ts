@@ -1,25 +1,14 @@
 /**
- * Build options of the kd-tree, with a documented default for every field,
- * and the cost formulas the builders minimise.
+ * Build options of the kd-tree and the cost formulas the builders minimise.
+ * Every option, its default and its range is declared once, in schema.ts
+ * (KDTREE_SCHEMA); here the defaults that depend on the scene are filled in:
+ * leafSize (4 for centre and median, 0 for the cost-driven strategies, which
+ * let the cost decide), maxDepth (pbrt's round(8 + 1.3 log2 N), at most 60),
+ * dims (the scene's) and radius (2% of the largest root extent).
  *
- * | option           | default                         | meaning                                                        |
- * |------------------|---------------------------------|----------------------------------------------------------------|
- * | strategy         | 'sah'                           | 'centre' spatial middle, 'median' object median, 'sah' exact   |
- * |                  |                                 | event sweep (Wald & Havran 2006), 'binned' SAH, 'vvh' voxel    |
- * |                  |                                 | volume heuristic for photon maps (Wald, Günther, Slusallek 04) |
- * | costModel        | 'full'                          | 'full': C_trav + C_isect * (p_left*N_left + p_right*N_right)   |
- * |                  |                                 | 'lecture': Empty_Cost + N_left*p(x) + N_right*(1 - p(x))       |
- * | traversalCost    | 15                              | C_trav (Wald & Havran 2006 use K_T = 15)                       |
- * | intersectionCost | 20                              | C_isect (K_I = 20 in the same paper)                           |
- * | emptyCost        | traversalCost/intersectionCost  | the lecture formula's Empty_Cost, in units of one intersection |
- * | emptyBonus       | 0.8                             | 'full' only: cost factor of a split with an empty side (W&H λ) |
- * | bins             | 32                              | 'binned': bins an axis (2..1024)                               |
- * | leafSize         | 4 for centre/median, else 0     | a node with at most leafSize primitives becomes a leaf; the    |
- * |                  |                                 | cost-driven strategies let the cost decide (0)                 |
- * | maxDepth         | round(8 + 1.3 log2 N), <= 60    | depth limit (pbrt's rule of thumb)                             |
- * | precision        | 'float32'                       | split storage: 'float32' 8-byte node, 'float64' 16-byte node   |
- * | dims             | the scene's (3 meshes, 2 in 2D) | only axes 0..dims-1 are split                                  |
- * | radius           | 2% of the largest root extent   | 'vvh': the query radius R the tree is tuned for                |
+ * The costs: 'full' C_trav + C_isect * (p_left*N_left + p_right*N_right)
+ * (Wald & Havran 2006, K_T = 15, K_I = 20), 'lecture' Empty_Cost +
+ * N_left*p(x) + N_right*(1 - p(x)), the slide's formula.
  *
  * p(x) is the conditional probability that a ray through the cell also meets
  * the child: SA(child) / SA(cell) in 3D (MacDonald & Booth 1990) and, for a
@@ -27,7 +16,8 @@
  * a random line meets a convex 2D region in proportion to its perimeter.
  */
 import type { AABB } from '../types';
-import { describe, requireFinite, requireInteger } from '../errors';
+import { resolveOptions } from '../options';
+import { KDTREE_SCHEMA } from './schema';
 import { boxArea } from '../geometry/mesh';
 import type { KdPrecision } from './layout';
 
@@ -48,55 +38,33 @@ export interface KdBuildOptions {
   precision?: KdPrecision;
   dims?: 2 | 3;
   radius?: number;
+  maxBytes?: number;
 }
 
 export type ResolvedKdOptions = Required<KdBuildOptions>;
 
-const KNOWN = new Set(['strategy', 'costModel', 'traversalCost', 'intersectionCost', 'emptyCost', 'emptyBonus', 'bins',
-  'leafSize', 'maxDepth', 'precision', 'dims', 'radius']);
-
-/** Checks the options and fills in the defaults for a scene of `count` primitives in `bounds`. */
-export function resolveKdOptions(options: KdBuildOptions | Record<string, unknown> | undefined, count: number,
+/**
+ * Checks the options against KDTREE_SCHEMA (unknown keys, kinds and ranges:
+ * one validator for every structure) and fills in the defaults that depend on
+ * the scene of `count` primitives in `bounds`.
+ */
+export function resolveKdOptions(options: KdBuildOptions | Record<string, unknown> | null | undefined, count: number,
   sceneDims: 2 | 3, bounds: AABB): ResolvedKdOptions {
-  const o = (options ?? {}) as Record<string, unknown>;
-  if (typeof o !== 'object') throw new TypeError(`options must be an object, got ${describe(o)}`);
-  for (const key of Object.keys(o)) {
-    if (!KNOWN.has(key)) throw new TypeError(`options.${key} is not a kd-tree option (known: ${[...KNOWN].join(', ')})`);
-  }
-  const strategy = (o.strategy ?? 'sah') as KdStrategy;
-  if (!KD_STRATEGIES.includes(strategy)) {
-    throw new RangeError(`options.strategy must be one of ${KD_STRATEGIES.join(', ')}, got ${describe(o.strategy)}`);
-  }
-  const costModel = (o.costModel ?? 'full') as KdCostModel;
-  if (costModel !== 'full' && costModel !== 'lecture') {
-    throw new RangeError(`options.costModel must be 'full' or 'lecture', got ${describe(o.costModel)}`);
-  }
-  const precision = (o.precision ?? 'float32') as KdPrecision;
-  if (precision !== 'float32' && precision !== 'float64') {
-    throw new RangeError(`options.precision must be 'float32' or 'float64', got ${describe(o.precision)}`);
-  }
-  const dims = o.dims ?? sceneDims;
-  if (dims !== 2 && dims !== 3) throw new RangeError(`options.dims must be 2 or 3, got ${describe(dims)}`);
-  const traversalCost = positive('options.traversalCost', o.traversalCost ?? 15, true);
-  const intersectionCost = positive('options.intersectionCost', o.intersectionCost ?? 20, false);
-  const emptyCost = positive('options.emptyCost', o.emptyCost ?? traversalCost / intersectionCost, true);
-  const emptyBonus = positive('options.emptyBonus', o.emptyBonus ?? 0.8, false);
-  if (emptyBonus > 1) throw new RangeError(`options.emptyBonus must be in (0, 1], got ${emptyBonus}`);
-  const bins = requireInteger('options.bins', o.bins ?? 32, 2, 1024);
-  const leafSize = requireInteger('options.leafSize', o.leafSize ?? (strategy === 'centre' || strategy === 'median' ? 4 : 0), 0, 1 << 20);
-  const defaultDepth = Math.min(60, Math.round(8 + 1.3 * Math.log2(Math.max(1, count))));
-  const maxDepth = requireInteger('options.maxDepth', o.maxDepth ?? defaultDepth, 0, 60);
+  const o = resolveOptions('kdtree', KDTREE_SCHEMA, options);
+  const strategy = o.strategy as KdStrategy;
+  const traversalCost = o.traversalCost as number, intersectionCost = o.intersectionCost as number;
+  const emptyCost = (o.emptyCost as number | undefined) ?? traversalCost / intersectionCost;
+  const leafSize = (o.leafSize as number | undefined) ?? (strategy === 'centre' || strategy === 'median' ? 4 : 0);
+  const maxDepth = (o.maxDepth as number | undefined) ?? Math.min(60, Math.round(8 + 1.3 * Math.log2(Math.max(1, count))));
   let largest = 0;
   for (let k = 0; k < 3; k++) largest = Math.max(largest, bounds.max[k] - bounds.min[k]);
-  const radius = positive('options.radius', o.radius ?? (largest > 0 ? 0.02 * largest : 1), false);
-  return { strategy, costModel, traversalCost, intersectionCost, emptyCost, emptyBonus, bins, leafSize, maxDepth,
-    precision, dims, radius };
-}
-
-function positive(name: string, value: unknown, zeroAllowed: boolean): number {
-  const v = requireFinite(name, value);
-  if (v < 0 || (!zeroAllowed && v === 0)) throw new RangeError(`${name} must be ${zeroAllowed ? 'at least 0' : 'positive'}, got ${v}`);
-  return v;
+  // 2% of an extent that overflows is Infinity: such a scene gets R = the largest finite number instead.
+  const radius = (o.radius as number | undefined) ?? (largest > 0 ? Math.min(0.02 * largest, Number.MAX_VALUE) : 1);
+  return {
+    strategy, costModel: o.costModel as KdCostModel, traversalCost, intersectionCost, emptyCost, emptyBonus: o.emptyBonus as number,
+    bins: o.bins as number, leafSize, maxDepth, precision: o.precision as KdPrecision, dims: (o.dims as 2 | 3 | undefined) ?? sceneDims,
+    radius, maxBytes: o.maxBytes as number,
+  };
 }
 
 /**

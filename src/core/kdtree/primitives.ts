@@ -82,13 +82,13 @@ export function toPointSet(points: Vec2[] | Vec3[] | Float64Array, name = 'point
   return { dims, xyz, count: points.length };
 }
 
-/** Points as zero-size boxes: every event of a point is planar. */
-export function pointPrimitives(set: KdPointSet): KdPrimitives {
+/** Points as zero-size boxes (every event of a point is planar), times `scale` (a power of two: exact). */
+export function pointPrimitives(set: KdPointSet, scale = 1): KdPrimitives {
   const bounds = new Float64Array(set.count * 6);
   for (let i = 0; i < set.count; i++) {
     for (let k = 0; k < 3; k++) {
-      bounds[6 * i + k] = set.xyz[3 * i + k];
-      bounds[6 * i + 3 + k] = set.xyz[3 * i + k];
+      bounds[6 * i + k] = set.xyz[3 * i + k] * scale;
+      bounds[6 * i + 3 + k] = set.xyz[3 * i + k] * scale;
     }
   }
   return { count: set.count, dims: set.dims, bounds };

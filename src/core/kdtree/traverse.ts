@@ -16,6 +16,10 @@
  * ray lying IN the plane (tSplit NaN) visits both children, since primitives
  * touching the plane from either side can be hit.
  *
+ * Nothing here assumes t >= 0: a ray with tMin < 0 walks from behind its
+ * origin, front to back all the same (the root clip widens negative far
+ * bounds towards zero, see widenFar in geometry/ray.ts).
+ *
  * The stack holds (node, tNear, tFar) and at most one entry a level, so its
  * size is the tree's depth + 1. It is what the view draws: events carry it as
  * path names (root '', children 'A' and 'B', children of B 'BA' and 'BB').
@@ -89,6 +93,7 @@ export function traverseKd(tree: KdTree, ray: PreparedRay, test: KdLeafTest, any
   out.t = Infinity; out.prim = -1; out.u = 0; out.v = 0;
   const b = tree.bounds;
   // Clip the ray to the root cell: the interval [tNear, tFar] the walk narrows.
+  scratch.boxesTested++;
   let tNear = slabEntry(ray, b.min[0], b.min[1], b.min[2], b.max[0], b.max[1], b.max[2], ray.tMin, ray.tMax);
   let tFar = slabExit(ray, b.min[0], b.min[1], b.min[2], b.max[0], b.max[1], b.max[2], ray.tMin, ray.tMax);
   let node = tNear <= tFar ? 0 : -1;
@@ -128,7 +133,7 @@ export function traverseKd(tree: KdTree, ray: PreparedRay, test: KdLeafTest, any
     const first = leafTable[2 * leaf], end = first + leafTable[2 * leaf + 1];
     for (let i = first; i < end; i++) {
       const prim = primIndices[i];
-      scratch.primitivesTested++;
+      scratch.trianglesTested++;
       if (test(prim, ray, ray.tMin, out.t < ray.tMax ? out.t : ray.tMax, hit) && (hit.t < out.t || prim < out.prim)) {
         out.t = hit.t; out.prim = prim; out.u = hit.u; out.v = hit.v;
         if (anyHit) break;
@@ -169,9 +174,15 @@ export class KdTraversalScratch {
   readonly origin = new Float64Array(3);
   readonly invDir = new Float64Array(3);
   readonly hit: TriangleHit = emptyTriangleHit();
-  /** Counters summed over every traversal with this scratch (benchmarks read them). */
+  /**
+   * Counters summed over every traversal with this scratch (QueryCounters: the
+   * lab and the benchmarks read them): nodes entered, box tests (the root
+   * cell's, one a ray: inner nodes test a plane, not a box) and primitive tests
+   * (triangles, or the boxes and segments of a 2D scene).
+   */
   nodesVisited = 0;
-  primitivesTested = 0;
+  boxesTested = 0;
+  trianglesTested = 0;
   private readonly tree: KdTree;
 
   constructor(tree: KdTree) {
@@ -181,6 +192,10 @@ export class KdTraversalScratch {
     this.stackNode = new Int32Array(size);
     this.stackNear = new Float64Array(size);
     this.stackFar = new Float64Array(size);
+  }
+
+  resetCounters(): void {
+    this.nodesVisited = 0; this.boxesTested = 0; this.trianglesTested = 0;
   }
 
   /** A plain-data event (tracing only). */

@@ -56,10 +56,10 @@ class KdCompareWidget implements Widget {
       const stats = kd.stats();
       let visited = 0, tested = 0, wrong = 0;
       for (const ray of rays) {
-        const before = [kd.scratch.nodesVisited, kd.scratch.primitivesTested];
+        const before = [kd.scratch.nodesVisited, kd.scratch.trianglesTested];
         const hit = kd.intersect(ray);
         visited += kd.scratch.nodesVisited - before[0];
-        tested += kd.scratch.primitivesTested - before[1];
+        tested += kd.scratch.trianglesTested - before[1];
         const brute = kd.intersectBrute(ray);
         if ((hit === null) !== (brute === null) || (hit && brute && hit.t !== brute.t)) wrong++;
       }

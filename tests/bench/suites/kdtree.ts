@@ -45,7 +45,7 @@ function strategyTable(ctx: { quick: boolean; log(m: string): void }): BenchTabl
       const s = kd.stats();
       // One untimed pass (JIT, caches), then the timed one; counters come from the timed pass.
       for (let i = 0; i < rays.count; i++) kd.intersect(rayAt(rays, i, ray));
-      kd.scratch.nodesVisited = 0; kd.scratch.primitivesTested = 0;
+      kd.scratch.nodesVisited = 0; kd.scratch.trianglesTested = 0;
       let hits = 0;
       const t1 = performance.now(), cpu1 = process.cpuUsage();
       for (let i = 0; i < rays.count; i++) {
@@ -55,7 +55,7 @@ function strategyTable(ctx: { quick: boolean; log(m: string): void }): BenchTabl
       const rayMs = performance.now() - t1, rayCpuMs = process.cpuUsage(cpu1).user / 1000;
       rows.push([
         name, strategy, Math.round(buildMs), Math.round(buildCpuMs), s.sahCost, s.nodes, s.references / s.primitives, (s.bytes / 1024 / 1024).toFixed(2),
-        kd.scratch.nodesVisited / rays.count, kd.scratch.primitivesTested / rays.count, rays.count / rayMs / 1000, rays.count / rayCpuMs / 1000, hits / rays.count,
+        kd.scratch.nodesVisited / rays.count, kd.scratch.trianglesTested / rays.count, rays.count / rayMs / 1000, rays.count / rayCpuMs / 1000, hits / rays.count,
       ]);
     }
   }

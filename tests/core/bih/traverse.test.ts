@@ -70,7 +70,7 @@ describe('traced 3D traversals are consistent with their results', () => {
     let hits = 0;
     for (let i = 0; i < rays.count; i++) {
       rayAt(rays, i, ray);
-      const { result, events } = record<BihTraverseEvent, ReturnType<Bih['intersect']>>((t) => bih.intersect(ray, t));
+      const { result, events } = record<BihTraverseEvent, ReturnType<Bih['intersect']>>((t) => bih.intersectTraced(ray, t));
       expect(result).toEqual(brute.intersect(ray));
       let depth = 0;
       for (const e of events) {

@@ -41,7 +41,7 @@ describe('kd-tree @step markers', () => {
     const seen = new Set<string>();
     for (let i = 0; i < 50; i++) {
       const ray = { origin: [-2, Math.sin(i), Math.cos(i * 1.3)] as [number, number, number], direction: [1, Math.sin(i * 7) * 0.3, 0.2] as [number, number, number] };
-      record<{ step: string }, unknown>((trace) => acc.intersect(ray, trace)).events.forEach((e) => seen.add(e.step));
+      record<{ step: string }, unknown>((trace) => acc.intersectTraced(ray, trace)).events.forEach((e) => seen.add(e.step));
       record<{ step: string }, unknown>((trace) => acc.occluded(ray, trace)).events.forEach((e) => seen.add(e.step));
     }
     const ex = kdLectureExample();
