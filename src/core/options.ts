@@ -20,7 +20,7 @@ import { describe } from './errors';
 interface SpecBase {
   /** What the option means, in one line (English; the UI has its own strings table). */
   doc: string;
-  /** For a default that depends on the scene (e.g. pbrt's depth rule): how it is computed. */
+  /** How the default reads in docs and pickers: how a scene-dependent default is computed (pbrt's depth rule), or a unit. */
   defaultText?: string;
 }
 
@@ -171,7 +171,7 @@ export function resolveOptions(structure: string, schema: OptionSchema, options:
 export function schemaRows(schema: OptionSchema): { name: string; type: string; default: string; range: string; doc: string }[] {
   const rows = Object.entries(schema).map(([name, spec]) => {
     if (spec.type === 'alias') return { name, type: 'alias', default: '', range: `same as ${spec.of}`, doc: spec.doc };
-    const def = spec.default === undefined ? (spec.defaultText ?? 'from the scene') : typeof spec.default === 'string' ? `'${spec.default}'` : String(spec.default);
+    const def = spec.defaultText ?? (spec.default === undefined ? 'from the scene' : typeof spec.default === 'string' ? `'${spec.default}'` : String(spec.default));
     const range = spec.type === 'enum' ? spec.values.map((v) => `'${v}'`).join(' \\| ')
       : spec.type === 'boolean' ? 'true \\| false'
         : `${spec.type === 'number' && spec.minExclusive ? '(' : '['}${spec.min} .. ${spec.max}]`;
@@ -185,7 +185,7 @@ export const DEFAULT_MAX_BYTES = 256 * 1024 * 1024;
 
 /** The `maxBytes` option as every structure declares it. */
 export const MAX_BYTES_SPEC: NumberSpec = {
-  type: 'number', min: 0, minExclusive: true, max: Infinity, default: DEFAULT_MAX_BYTES,
+  type: 'number', min: 0, minExclusive: true, max: Infinity, default: DEFAULT_MAX_BYTES, defaultText: '256 MiB',
   doc: 'the build budget in bytes: everything the build allocates (the structure, its queues and temporaries); past it the build stops with a RangeError',
 };
 

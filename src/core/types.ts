@@ -44,13 +44,34 @@ export interface StructureStats {
   [k: string]: number;
 }
 
+/**
+ * The work the queries of one structure have done, counted alike in all of
+ * them: nodesVisited (a tree node entered, or a grid cell stepped into),
+ * boxesTested (a slab test against a node or cell box; a grid counts its one
+ * box a ray), trianglesTested (ray/triangle tests run, a mailbox skip not
+ * counted). Counters are for teaching and the lab: tests compare them, never
+ * milliseconds.
+ */
+export interface QueryCounters {
+  nodesVisited: number;
+  boxesTested: number;
+  trianglesTested: number;
+}
+
 /** A structure that answers ray queries over a triangle mesh. Triangles are two-sided. */
 export interface RayAccelerator {
-  /** The nearest hit with tMin <= t <= tMax, or null. */
-  intersect(ray: Ray): Hit | null;
+  /**
+   * The nearest hit with tMin <= t <= tMax, or null. At equal t the lower
+   * triangle index wins, in every structure. With `out`, the hit is written
+   * into it (no allocation a ray) and `out` is returned.
+   */
+  intersect(ray: Ray, out?: Hit): Hit | null;
   /** Whether any triangle is hit with tMin <= t <= tMax (shadow rays: stops at the first). */
   occluded(ray: Ray): boolean;
   stats(): StructureStats;
+  /** The work of every query since the build or the last resetCounters(). */
+  counters(): QueryCounters;
+  resetCounters(): void;
 }
 
 export type AcceleratorFactory = (mesh: TriangleMesh, options?: Record<string, unknown>) => RayAccelerator;

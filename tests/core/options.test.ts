@@ -43,8 +43,8 @@ describe('resolveOptions: one validator for every structure', () => {
   it('names an unknown key, suggests a near name, or says whose option it is', () => {
     expect(() => resolveOptions('test', SCHEMA, { leafsize: 2 })).toThrow(/options\.leafsize is not a test option\. Did you mean leafSize\?/);
     expect(() => resolveOptions('test', SCHEMA, { presicion: 'float64' })).toThrow(/Did you mean precision\?/);
-    registerSchema('other', { resolution: { type: 'integer', min: 1, max: 4, default: 1, doc: 'cells' } });
-    expect(() => resolveOptions('test', SCHEMA, { resolution: 2 })).toThrow(/it is an option of other/);
+    registerSchema('other', { zebraStripes: { type: 'integer', min: 1, max: 4, default: 1, doc: 'stripes' } });
+    expect(() => resolveOptions('test', SCHEMA, { zebraStripes: 2 })).toThrow(/\(it is an option of other\)/);
     expect(() => resolveOptions('test', SCHEMA, { zzz: 2 })).toThrow(/The test options are: leafSize, maxLeafSize, precision/);
   });
 

@@ -4,9 +4,14 @@
  */
 import type { Ray, TriangleMesh, Vec3 } from '../types';
 import { describe } from '../errors';
+import { RAW_EXPONENT_LIMIT, exponentOf, rayInRawRange, rayRangeMessage, requireRawRange } from './range';
 
-/** Checks a mesh: xyz triples of finite numbers, three indices a triangle, each inside the vertex array. */
-export function validateMesh(mesh: TriangleMesh, name = 'mesh'): void {
+/**
+ * Checks a mesh: xyz triples of finite numbers, three indices a triangle, each inside the vertex array,
+ * and (unless `checkRange` is false: the registry rescales such scenes first) coordinates within
+ * the range where a structure answers exactly (geometry/range.ts).
+ */
+export function validateMesh(mesh: TriangleMesh, name = 'mesh', checkRange = true): void {
   if (mesh === null || typeof mesh !== 'object') throw new TypeError(`${name} must be { positions, indices }, got ${describe(mesh)}`);
   const { positions, indices } = mesh;
   if (!(positions instanceof Float32Array || positions instanceof Float64Array)) {
@@ -19,12 +24,16 @@ export function validateMesh(mesh: TriangleMesh, name = 'mesh'): void {
   if (indices.length % 3 !== 0) {
     throw new RangeError(`${name}.indices holds ${indices.length} indices, which is not a whole number of triangles (3 each)`);
   }
+  let largest = 0;
   for (let i = 0; i < positions.length; i++) {
+    const a = Math.abs(positions[i]);
+    if (a > largest) largest = a;
     if (!Number.isFinite(positions[i])) {
       const vertex = Math.floor(i / 3);
       throw new RangeError(`${name}: vertex ${vertex} has a non-finite ${'xyz'[i % 3]} coordinate (${describe(positions[i])})`);
     }
   }
+  if (checkRange && largest > 0 && Math.abs(exponentOf(largest)) >= RAW_EXPONENT_LIMIT) requireRawRange(largest);
   const vertexCount = positions.length / 3;
   for (let i = 0; i < indices.length; i++) {
     if (indices[i] >= vertexCount) {
@@ -56,6 +65,11 @@ export function validateRay(ray: Ray, name = 'ray'): void {
   }
   const tMin = ray.tMin ?? 0;
   const tMax = ray.tMax ?? Infinity;
+  // typeof, not only NaN: the string '10' compares with numbers as text would not, but wrongly all the same.
+  if (typeof tMin !== 'number') throw new TypeError(`${name}.tMin must be a number, got ${describe(tMin)}`);
+  if (typeof tMax !== 'number') throw new TypeError(`${name}.tMax must be a number, got ${describe(tMax)}`);
   if (Number.isNaN(tMin) || Number.isNaN(tMax)) throw new RangeError(`${name}.tMin and ${name}.tMax must not be NaN`);
   if (tMin > tMax) throw new RangeError(`${name}.tMin (${tMin}) is greater than ${name}.tMax (${tMax})`);
+  const o = ray.origin;
+  if (!rayInRawRange(o[0], o[1], o[2], d[0], d[1], d[2])) throw new RangeError(rayRangeMessage(name, o, d));
 }

@@ -16,6 +16,7 @@ import type { KdBuildEvent } from './builder';
 import { buildKdTree } from './build';
 import { resolveOptions } from '../options';
 import { KDTREE_SCHEMA } from './schema';
+import { FLOAT32_EXPONENT_LIMIT, largestMagnitude, requireRawRange } from '../geometry/range';
 import { KdTraversalScratch, emptyKdHit, traverseKd, type KdLeafTest, type KdTraversalEvent } from './traverse';
 
 export class KdTreeAccelerator implements RayAccelerator {
@@ -28,6 +29,10 @@ export class KdTreeAccelerator implements RayAccelerator {
 
   constructor(mesh: TriangleMesh, options?: KdBuildOptions | Record<string, unknown> | null, trace?: Tracer<KdBuildEvent>) {
     const prims = meshPrimitives(mesh);
+    // float32 planes of a scene below 2^-90 or above 2^90 would lose their bits (or round to zero).
+    if (((options as { precision?: unknown } | null | undefined)?.precision ?? 'float32') === 'float32') {
+      requireRawRange(largestMagnitude(mesh.positions), 'kdtree', FLOAT32_EXPONENT_LIMIT, "float32 split planes (or use precision: 'float64')");
+    }
     this.mesh = mesh;
     this.tree = buildKdTree(prims, options, trace);
     this.scratch = new KdTraversalScratch(this.tree);

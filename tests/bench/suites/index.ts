@@ -7,6 +7,8 @@ import { octreeSuite } from './octree';
 import { bihSuite } from './bih';
 import { bspSuite } from './bsp';
 import { kdtreeSuite } from './kdtree';
+import { layoutsSuite } from './layouts';
+import { rangeSuite } from './range';
 
 export const suites: BenchSuite[] = [
   zorderSuite,
@@ -16,4 +18,6 @@ export const suites: BenchSuite[] = [
   bihSuite,
   bspSuite,
   kdtreeSuite,
+  layoutsSuite,
+  rangeSuite,
 ];
