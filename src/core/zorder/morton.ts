@@ -84,9 +84,10 @@ export const MORTON_LOOP_STEPS = ['take-x-bit', 'take-y-bit', 'done'] as const;
 
 /** z(x, y) by moving one bit at a time: bit i of x to position 2i, bit i of y to position 2i + 1. */
 export function mortonEncode2Loop(x: number, y: number, trace?: Tracer<MortonBitEvent>, bits = 16): number {
-  requireInteger('x', x, 0, MAX16);
-  requireInteger('y', y, 0, MAX16);
   requireInteger('bits', bits, 1, 16);
+  // With fewer bits, a coordinate must fit in them: its high bits would be cut silently.
+  requireInteger('x', x, 0, 2 ** bits - 1);
+  requireInteger('y', y, 0, 2 ** bits - 1);
   let code = 0;
   for (let i = 0; i < bits; i++) {
     const xBit = (x >>> i) & 1;
@@ -115,8 +116,9 @@ export const MORTON_LOOP3_STEPS = ['take-bit-3d', 'done-3d'] as const;
 
 /** z(x, y, z) by the same bit loop in 3D: bit i of axis a goes to position 3i + a. */
 export function mortonEncode3Loop(x: number, y: number, z: number, trace?: Tracer<MortonBit3Event>, bits = 10): number {
-  const axes = [requireInteger('x', x, 0, MAX10), requireInteger('y', y, 0, MAX10), requireInteger('z', z, 0, MAX10)];
   requireInteger('bits', bits, 1, 10);
+  const top = 2 ** bits - 1;
+  const axes = [requireInteger('x', x, 0, top), requireInteger('y', y, 0, top), requireInteger('z', z, 0, top)];
   let code = 0;
   for (let i = 0; i < bits; i++) {
     for (let axis = 0; axis < 3; axis++) {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
-  mortonEncode2, mortonDecode2, mortonEncode2Loop, mortonEncode2Table, mortonEncode2Magic, MortonTable256,
+  mortonEncode2, mortonDecode2, mortonEncode2Loop, mortonEncode3Loop, mortonEncode2Table, mortonEncode2Magic, MortonTable256,
   mortonEncode3, mortonDecode3, mortonEncode3Big, mortonDecode3Big, type MortonBitEvent, type MortonTableEvent, type MortonBit3Event,
 } from '../../../src/core/zorder';
 import { record } from '../../../src/core/trace';
@@ -124,5 +124,18 @@ describe('the 3D bit loop', () => {
     }
     const { events } = record<MortonBit3Event, number>((trace) => mortonEncode3Loop(1, 2, 4, trace, 3));
     expect(events.filter((e) => e.value === 1).map((e) => e.position)).toEqual([0, 4, 8]);
+  });
+});
+
+describe('the bit loops refuse coordinates that do not fit in their bits', () => {
+  it('mortonEncode2Loop(255, 0, bits = 4) is a RangeError, not 85 with the high bits cut', () => {
+    expect(() => mortonEncode2Loop(255, 0, undefined, 4)).toThrow(/x must be an integer from 0 to 15, got 255/);
+    expect(() => mortonEncode2Loop(0, 16, undefined, 4)).toThrow(RangeError);
+    expect(mortonEncode2Loop(15, 15, undefined, 4)).toBe(255);
+  });
+
+  it('mortonEncode3Loop likewise', () => {
+    expect(() => mortonEncode3Loop(8, 0, 0, undefined, 3)).toThrow(/x must be an integer from 0 to 7, got 8/);
+    expect(mortonEncode3Loop(7, 7, 7, undefined, 3)).toBe(511);
   });
 });
