@@ -2,18 +2,25 @@
  * The BVH on degenerate and extreme input: builds terminate (identical
  * centroids, zero extent on an axis, a million triangles in one plane), huge
  * and tiny coordinates still give BruteForce's hits, and bad input throws a
- * RangeError or TypeError that names the problem.
+ * RangeError or TypeError that names the problem. Then the contract of
+ * issue 11: hits behind the origin (tMin < 0), the tie rule at equal t, the
+ * build budget (options.maxBytes, worst scenes in a child process), the
+ * options schema, and the query counters.
  */
 import { describe, expect, it } from 'vitest';
-import type { Ray, TriangleMesh } from '../../src/core/types';
+import type { Hit, Ray, TriangleMesh, Vec3 } from '../../src/core/types';
 import { BruteForce } from '../../src/core/brute/brute';
-import { BVH } from '../../src/core/bvh/bvh';
+import { BVH, type BvhOptions } from '../../src/core/bvh/bvh';
 import type { BvhBuilder } from '../../src/core/bvh/build';
 import { isLeaf, leafCount } from '../../src/core/bvh/layout';
+import { BVH_SCHEMA } from '../../src/core/bvh/schema';
+import { traverseStack } from '../../src/core/bvh/traverseStack';
+import { buildSphereTree, traverseSphereTree } from '../../src/core/bvh/sphereTree';
 import { cullFrustum, frustumFromCamera } from '../../src/core/bvh/frustum';
 import { buildBvh2D } from '../../src/core/bvh/bvh2d';
 import { mulberry32 } from '../../src/core/random';
-import { randomSoup } from '../../src/core/scenes/soup';
+import { mergeMeshes, randomSoup } from '../../src/core/scenes/soup';
+import { catchToReport, runIsolated } from '../helpers/isolated';
 
 const BUILDERS: BvhBuilder[] = ['median', 'binned', 'sweep', 'lbvh'];
 
@@ -77,7 +84,8 @@ describe('degenerate scenes terminate with leaves of at most leafSize', () => {
 });
 
 describe('extreme coordinates', () => {
-  for (const scale of [1e-30, 1e-6, 1e6, 1e30]) {
+  // Within the range a BVH built directly takes (geometry/range.ts: beyond it the registry rescales, tests/extremes/range.test.ts).
+  for (const scale of [1e-24, 1e-6, 1e6, 1e24]) {
     for (const precision of ['float32', 'float64'] as const) {
       it(`scale ${scale}, ${precision}: same hits as brute force`, () => {
         const soup = randomSoup(400, 5, 0.3);
@@ -144,10 +152,10 @@ describe('bad input throws, naming the problem', () => {
   });
 
   it('bad options', () => {
-    expect(() => new BVH(good, { builder: 'octree' as unknown as BvhBuilder })).toThrow(/options.builder must be/);
-    expect(() => new BVH(good, { bins: 1 })).toThrow(/options.bins must be an integer from 2 to 256/);
-    expect(() => new BVH(good, { leafSize: 17 })).toThrow(/options.leafSize must be an integer from 1 to 16/);
-    expect(() => new BVH(good, { binAxes: 'diagonal' as never })).toThrow(/options.binAxes must be 'all' or 'longest'/);
+    expect(() => new BVH(good, { builder: 'octree' as unknown as BvhBuilder })).toThrow(/options.builder of the bvh must be one of 'median', 'binned', 'sweep', 'lbvh', got "octree"/);
+    expect(() => new BVH(good, { bins: 1 })).toThrow(/options.bins of the bvh must be an integer from 2 to 256, got 1/);
+    expect(() => new BVH(good, { leafSize: 17 })).toThrow(/options.leafSize of the bvh must be an integer from 1 to 16, got 17/);
+    expect(() => new BVH(good, { binAxes: 'diagonal' as never })).toThrow(/options.binAxes of the bvh must be one of 'all', 'longest'/);
     expect(() => new BVH(good, { leafSize: '4' as unknown as number })).toThrow(TypeError);
     expect(() => new BVH(good, { precision: 'float16' as 'float32' })).toThrow(/options.precision/);
     expect(() => new BVH(good, { traversal: 'queue' as 'stack' })).toThrow(/options.traversal/);
@@ -173,5 +181,329 @@ describe('bad input throws, naming the problem', () => {
     expect(() => buildBvh2D([{ centre: [0, 0], radius: -1 }])).toThrow(/radius/);
     expect(() => buildBvh2D([{ min: [0, NaN], max: [1, 1] }])).toThrow(/items\[0\].min\[1\]/);
     expect(() => buildBvh2D('boxes' as unknown as [])).toThrow(TypeError);
+  });
+});
+
+// ---- Issue 11 ----
+
+const PRECISIONS = ['float32', 'float64'] as const;
+const TRAVERSALS = ['stack', 'skip'] as const;
+
+/** Every builder x precision x traversal, with the given leaf size. */
+function everyConfig(leafSize = 4): BvhOptions[] {
+  const out: BvhOptions[] = [];
+  for (const builder of BUILDERS) for (const precision of PRECISIONS) for (const traversal of TRAVERSALS) out.push({ builder, precision, traversal, leafSize });
+  return out;
+}
+
+/** The six walls of a box, two triangles a wall; `flip` cuts each wall along its other diagonal. */
+function room(min: Vec3, max: Vec3, flip = false): TriangleMesh {
+  const positions = new Float64Array(24);
+  for (let c = 0; c < 8; c++) {
+    positions[3 * c] = c & 4 ? max[0] : min[0];
+    positions[3 * c + 1] = c & 2 ? max[1] : min[1];
+    positions[3 * c + 2] = c & 1 ? max[2] : min[2];
+  }
+  const walls = [[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]];
+  const indices: number[] = [];
+  for (const [a, b, c, d] of walls) indices.push(...(flip ? [a, b, d, b, c, d] : [a, b, c, a, c, d]));
+  return { positions, indices: Uint32Array.from(indices) };
+}
+
+/** Rays from random points of [-r, r]^3 in random directions, with the given tMin. */
+function raysFrom(count: number, seed: number, r: number, tMin?: number): Ray[] {
+  const random = mulberry32(seed), rays: Ray[] = [];
+  while (rays.length < count) {
+    const direction: Vec3 = [random() - 0.5, random() - 0.5, random() - 0.5];
+    const origin: Vec3 = [(random() * 2 - 1) * r, (random() * 2 - 1) * r, (random() * 2 - 1) * r];
+    if (direction.some((d) => d !== 0)) rays.push(tMin === undefined ? { origin, direction } : { origin, direction, tMin });
+  }
+  return rays;
+}
+
+/** Brute force's answers to `rays`: the nearest hit (as JSON, to compare) and the any-hit. */
+function bruteAnswers(mesh: TriangleMesh, rays: Ray[]): { hit: string; occluded: boolean }[] {
+  const brute = new BruteForce(mesh);
+  return rays.map((r) => ({ hit: JSON.stringify(brute.intersect(r)), occluded: brute.occluded(r) }));
+}
+
+/** For each configuration, how many rays the BVH answers differently from brute force (nearest hit, or any-hit): all zero. */
+function expectAgreement(mesh: TriangleMesh, configs: BvhOptions[], rays: Ray[]): void {
+  const expected = bruteAnswers(mesh, rays);
+  for (const options of configs) {
+    const bvh = new BVH(mesh, options);
+    let wrong = 0;
+    rays.forEach((r, i) => { if (JSON.stringify(bvh.intersect(r)) !== expected[i].hit || bvh.occluded(r) !== expected[i].occluded) wrong++; });
+    expect(wrong, JSON.stringify(options)).toBe(0);
+  }
+}
+
+describe('rays with tMin < 0 find the hits behind the origin, as brute force does', () => {
+  it('a closed box seen from inside with tMin = -1e6: every ray hits the wall behind it', () => {
+    const box = room([-3, -2, -4], [5, 6, 3]);
+    const rays = raysFrom(200, 21, 1.5, -1e6);
+    const brute = new BruteForce(box);
+    // The oracle itself: behind the origin, so the nearest hit at t >= tMin is at a negative t.
+    for (const r of rays) expect(brute.intersect(r)!.t).toBeLessThan(0);
+    expectAgreement(box, everyConfig(1), rays);
+  });
+
+  it('a single triangle at t = -1 (a flat root box behind the origin)', () => {
+    const mesh = { positions: new Float64Array([-1, -1, -1, 1, -1, -1, 0, 1, -1]), indices: new Uint32Array([0, 1, 2]) };
+    const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1], tMin: -10 };
+    for (const options of everyConfig()) {
+      const bvh = new BVH(mesh, options);
+      expect(bvh.intersect(ray), JSON.stringify(options)).toEqual({ t: -1, triangle: 0, u: expect.any(Number), v: expect.any(Number) });
+      expect(bvh.intersect(ray)).toEqual(new BruteForce(mesh).intersect(ray));
+      expect(bvh.occluded(ray)).toBe(true);
+      expect(bvh.occluded({ ...ray, tMin: -0.5 })).toBe(false);
+    }
+    const bvh = new BVH(mesh, {});
+    expect(traverseSphereTree(buildSphereTree(bvh), bvh, ray)).toMatchObject({ t: -1, triangle: 0 });
+  });
+
+  it('random rays with tMin in [-4, 0) through a soup of flat and tilted triangles agree with brute force (and the sphere tree with the box tree)', () => {
+    const mesh = randomSoup(300, 8, 0.4);
+    // Every other triangle lies in a plane z = const: flat boxes, whose entry and exit are one t.
+    for (let t = 0; t < 300; t += 2) mesh.positions[9 * t + 5] = mesh.positions[9 * t + 8] = mesh.positions[9 * t + 2];
+    // Each ray starts a little past a point of a random triangle and looks away from it:
+    // that triangle is behind the origin, at t between -2 and -0.5.
+    const random = mulberry32(5), p = mesh.positions, rays: Ray[] = [];
+    for (let i = 0; i < 150; i++) {
+      const tri = Math.floor(random() * 300), u = random() * 0.5, v = random() * 0.5, s = 0.5 + 1.5 * random();
+      const d: Vec3 = [random() - 0.5, random() - 0.5, random() - 0.5];
+      const o = [0, 1, 2].map((k) => p[9 * tri + k] * (1 - u - v) + p[9 * tri + 3 + k] * u + p[9 * tri + 6 + k] * v + s * d[k]) as Vec3;
+      rays.push({ origin: o, direction: d, tMin: -4 * random() });
+    }
+    // One triangle a leaf, so that the flat triangles have flat leaf boxes.
+    expectAgreement(mesh, everyConfig(1), rays);
+    const bvh = new BVH(mesh, {});
+    const spheres = buildSphereTree(bvh);
+    for (const r of rays) expect(traverseSphereTree(spheres, bvh, r)).toEqual(bvh.intersect(r));
+  });
+});
+
+describe('ties at equal t go to the lower triangle index, in both traversals', () => {
+  it('duplicate triangles with different indices in different leaves (a room twice, a soup between)', () => {
+    const walls = room([-7.3, -1.1, -9.7], [13.1, 5.9, 4.3]);
+    const mesh = mergeMeshes([walls, randomSoup(200, 1, 0.5), walls]);
+    const rays = raysFrom(300, 5, 1);
+    const brute = new BruteForce(mesh);
+    // Every ray from inside ends on a wall or the soup; a wall's two copies tie, and brute force gives
+    // the first copy (0..11), never the second (212..223).
+    for (const r of rays) expect(brute.intersect(r)!.triangle).toBeLessThan(212);
+    expectAgreement(mesh, [...everyConfig(1), ...everyConfig(4)], rays);
+    // The sphere tree on the same partition keeps the same rule.
+    const bvh = new BVH(mesh, { leafSize: 1 });
+    const spheres = buildSphereTree(bvh);
+    for (const r of rays) expect(traverseSphereTree(spheres, bvh, r)).toEqual(brute.intersect(r));
+  });
+
+  it('a stadium of coincident walls: the same room three times, once cut along the other diagonals, a teapot-sized soup inside', () => {
+    const min: Vec3 = [-50, -1, -50], max: Vec3 = [50, 99, 50];
+    const mesh = mergeMeshes([room(min, max, true), randomSoup(300, 3, 0.3), room(min, max), room(min, max, true)]);
+    const rays = raysFrom(300, 17, 1.2);
+    expectAgreement(mesh, [...everyConfig(1), ...everyConfig(4)], rays);
+  });
+
+});
+
+describe('the build budget: options.maxBytes counts nodes, leaf order, leaf indices and every builder\'s scratch', () => {
+  const n = 2000;
+  const mesh = randomSoup(n, 4, 0.1);
+
+  /** The least options.maxBytes with which the build succeeds (bisection: builds of 2000 triangles are quick). */
+  function leastBudget(options: BvhOptions): number {
+    let lo = 0, hi = 1 << 26;
+    while (hi - lo > 1) {
+      const mid = Math.floor((lo + hi) / 2);
+      try { new BVH(mesh, { ...options, maxBytes: mid }); hi = mid; } catch (e) { expect(e).toBeInstanceOf(RangeError); lo = mid; }
+    }
+    return hi;
+  }
+
+  it('a budget below what the build needs is refused, naming maxBytes, what grew and what to change', () => {
+    expect(() => new BVH(mesh, { maxBytes: 1000 })).toThrow(/^the bvh build needs more than options\.maxBytes = 1000 bytes \(0\.0 MiB\): the boxes of 2000 triangles brought it to 0\.0 MiB\..*precision 'float32'.*or raise options\.maxBytes$/);
+    expect(() => new BVH(mesh, { maxBytes: 6 * 4 * n + 1000 })).toThrow(/room for 3999 nodes \(2 x 2000 triangles - 1\)/);
+  });
+
+  it('every builder counts its scratch: the least budget that builds is the finished arrays plus what the build keeps meanwhile', () => {
+    for (const precision of PRECISIONS) {
+      const box = precision === 'float32' ? 4 : 8, node = precision === 'float32' ? 32 : 56;
+      // Every build holds the triangles' boxes (6 numbers each) and room for 2n - 1 nodes while it runs.
+      const scratch = 6 * box * n + node * (2 * n - 1);
+      for (const builder of BUILDERS) {
+        const least = leastBudget({ builder, precision });
+        const finished = new BVH(mesh, { builder, precision }).stats().bytes;
+        expect(least, `${builder} ${precision}`).toBeGreaterThan(scratch + finished);
+        // Within the small extras counted by hand (the build's stack of ranges, the depth pass) for median and binned.
+        if (builder === 'median' || builder === 'binned') expect(least).toBeLessThan(scratch + finished + 8 * 16 * 64 + 8 * n);
+      }
+      // The sweep keeps three sorted lists (4 bytes a triangle each), a copy of the boxes, a cost per
+      // position (8), a side flag (1) and a partition buffer (4), and sorts with a key (8) and a plain
+      // array with the sort's own buffer (2 x 8): all of that is in its least budget.
+      expect(leastBudget({ builder: 'sweep', precision })).toBeGreaterThanOrEqual(scratch + 4 * n + (12 + 6 * box + 8 + 1 + 4 + 8 + 16) * n);
+      // The LBVH keeps a Morton code a triangle (4) and radix-sorts with a second code and two orders
+      // (3 x 4), a histogram of 1024 counts, and copies of the boxes and of the leaf order.
+      expect(leastBudget({ builder: 'lbvh', precision })).toBeGreaterThanOrEqual(scratch + 4 * n + 4 * n + 12 * n + 4096 + 6 * box * n + 4 * n);
+    }
+  });
+
+  it('the worst scenes build in a child process with a 256 MB heap: 10^5 identical triangles and 10^5 slivers through one point', () => {
+    const result = runIsolated<{ ok: boolean; value?: unknown[]; name?: string; message?: string }[]>(`
+      import { BVH } from '@src/core/bvh/bvh';
+      import { BruteForce } from '@src/core/brute/brute';
+      import { mulberry32 } from '@src/core/random';
+      ${catchToReportMany}
+      const n = 100_000;
+      // 10^5 copies of one triangle: one centroid, no plane separates anything.
+      const same = { positions: new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0]), indices: new Uint32Array(3 * n).map((_, i) => i % 3) };
+      // 10^5 long thin triangles in random directions, each with the origin inside it.
+      const random = mulberry32(7), p = new Float64Array(9 * n);
+      for (let t = 0; t < n; t++) {
+        let ux = random() - 0.5, uy = random() - 0.5, uz = random() - 0.5; const l = Math.hypot(ux, uy, uz); ux /= l; uy /= l; uz /= l;
+        // w: a short vector across the sliver (perpendicular to u).
+        let wx = uy, wy = -ux, wz = 0; if (Math.abs(uz) > 0.9) { wx = 0; wy = uz; wz = -uy; }
+        const m = 1e-3 / Math.hypot(wx, wy, wz); wx *= m; wy *= m; wz *= m;
+        p.set([-10 * ux - wx, -10 * uy - wy, -10 * uz - wz, 10 * ux - wx, 10 * uy - wy, 10 * uz - wz, wx, wy, wz], 9 * t);
+      }
+      const slivers = { positions: p, indices: Uint32Array.from({ length: 3 * n }, (_, i) => i) };
+      const rays = [
+        { origin: [0.2, 0.2, -1], direction: [0, 0, 1] }, { origin: [-0.5, -0.5, -0.5], direction: [1, 1, 1] },
+        { origin: [3, -2, 1], direction: [-3, 2, -1] }, { origin: [5, 5, 5], direction: [1, 0, 0] },
+      ];
+      for (const [name, mesh] of [['identical', same], ['slivers', slivers]]) {
+        const brute = new BruteForce(mesh), expected = rays.map((r) => brute.intersect(r));
+        for (const builder of ['median', 'binned', 'sweep', 'lbvh']) {
+          attempt(() => {
+            const bvh = new BVH(mesh, { builder });
+            const s = bvh.stats();
+            return [name, builder, s.maxDepth, rays.every((r, i) => JSON.stringify(bvh.intersect(r)) === JSON.stringify(expected[i]))];
+          });
+          // A small budget is refused at once, with a message, instead of growing the heap.
+          attempt(() => new BVH(mesh, { builder, maxBytes: 4 << 20 }));
+        }
+      }
+      done();
+    `, { heapMb: 256, timeoutMs: 60_000 });
+    expect(result.outcome, result.stderr).toBe('ok');
+    const reports = result.value!;
+    expect(reports).toHaveLength(16);
+    for (let i = 0; i < 16; i += 2) {
+      const built = reports[i], refused = reports[i + 1];
+      expect(built.ok, JSON.stringify(built)).toBe(true);
+      const [, , depth, same] = built.value as [string, string, number, boolean];
+      expect(depth).toBeLessThanOrEqual(64);
+      expect(same).toBe(true);
+      expect(refused).toMatchObject({ ok: false, name: 'RangeError', message: expect.stringMatching(/options\.maxBytes = 4194304 bytes/) });
+    }
+  });
+});
+
+/** Like catchToReport, but collects every attempt and reports them all at the end (one child process for many builds). */
+const catchToReportMany = `
+const reports: unknown[] = [];
+function attempt(f: () => unknown) {
+  try { reports.push({ ok: true, value: f() }); }
+  catch (e) { const err = e as Error; reports.push({ ok: false, name: err.name, message: err.message }); }
+}
+function done() { report(reports); }
+`;
+void catchToReport;
+
+describe('options are declared once, as BVH_SCHEMA, and checked against it', () => {
+  const good = randomSoup(10, 1);
+
+  it('the schema lists every option, with the defaults the BVH uses', () => {
+    const bvh = new BVH(good);
+    expect(Object.keys(BVH_SCHEMA).sort()).toEqual(Object.keys(bvh.options).sort());
+    expect(Object.keys(BVH_SCHEMA).sort()).toEqual(['binAxes', 'bins', 'builder', 'leafSize', 'maxBytes', 'precision', 'traversal']);
+    for (const [name, spec] of Object.entries(BVH_SCHEMA)) {
+      expect(bvh.options[name as keyof typeof bvh.options], name).toBe(spec.default);
+      expect(spec.doc.length, name).toBeGreaterThan(20);
+    }
+    expect(bvh.options.maxBytes).toBe(256 * 1024 * 1024);
+  });
+
+  it('an unknown key is refused by name, with the nearest name for a typo', () => {
+    expect(() => new BVH(good, { leafsize: 8 } as BvhOptions)).toThrow(TypeError);
+    expect(() => new BVH(good, { leafsize: 8 } as BvhOptions)).toThrow(/options\.leafsize is not a bvh option\. Did you mean leafSize\?/);
+    expect(() => new BVH(good, { maxLeafSize: 8 } as BvhOptions)).toThrow(/options\.maxLeafSize is not a bvh option/);
+    expect(() => buildBvh2D([{ min: [0, 0], max: [1, 1] }], { leafsize: 2 } as BvhOptions)).toThrow(/options\.leafsize is not a bvh option/);
+  });
+
+  it('null and undefined mean all defaults; a number or a string is a TypeError', () => {
+    const ray: Ray = { origin: [-2, 0.1, 0.05], direction: [1, 0.02, 0.01] };
+    const reference = new BVH(good, {});
+    for (const options of [null, undefined]) {
+      const bvh = new BVH(good, options);
+      expect(bvh.options).toEqual(reference.options);
+      expect(bvh.intersect(ray)).toEqual(reference.intersect(ray));
+    }
+    for (const bad of [5, 'x', [1], true]) {
+      expect(() => new BVH(good, bad as unknown as BvhOptions), String(bad)).toThrow(TypeError);
+      expect(() => new BVH(good, bad as unknown as BvhOptions)).toThrow(/options of the bvh must be a plain object/);
+    }
+  });
+
+  it('wrong kinds are TypeErrors and values out of range RangeErrors, naming the option and the range', () => {
+    expect(() => new BVH(good, { bins: '16' as unknown as number })).toThrow(/options\.bins of the bvh must be a number, got "16"/);
+    expect(() => new BVH(good, { leafSize: 2.5 })).toThrow(RangeError);
+    expect(() => new BVH(good, { maxBytes: 0 })).toThrow(/options\.maxBytes of the bvh must be a number greater than 0/);
+    expect(() => new BVH(good, { maxBytes: NaN })).toThrow(RangeError);
+    expect(() => new BVH(good, { traversal: 5 as unknown as 'stack' })).toThrow(TypeError);
+    // { key: undefined } is the default, as in a spread of optional fields.
+    expect(new BVH(good, { leafSize: undefined }).options.leafSize).toBe(4);
+  });
+});
+
+describe('counters(): nodes entered, boxes tested, triangles tested, added up over every query', () => {
+  /** Four triangles facing the x axis at x = 0, 2, 4, 6 (the unit tests' row). */
+  const row: TriangleMesh = {
+    positions: new Float64Array([0, 0, 0, 0, 1, 0, 0, 0, 1, 2, 0, 0, 2, 1, 0, 2, 0, 1, 4, 0, 0, 4, 1, 0, 4, 0, 1, 6, 0, 0, 6, 1, 0, 6, 0, 1]),
+    indices: Uint32Array.from({ length: 12 }, (_, i) => i),
+  };
+  const along: Ray = { origin: [-1, 0.25, 0.25], direction: [1, 0, 0] };
+
+  for (const traversal of TRAVERSALS) {
+    it(`${traversal}: one ray along the row enters nodes 0, 1 and the first leaf, tests 5 boxes and 1 triangle`, () => {
+      const bvh = new BVH(row, { builder: 'median', leafSize: 1, traversal });
+      expect(bvh.counters()).toEqual({ nodesVisited: 0, boxesTested: 0, trianglesTested: 0 });
+      expect(bvh.intersect(along)).toMatchObject({ t: 1, triangle: 0 });
+      // Stack: the root's box, then both children of node 0 and of node 1; nodes 3 and 4 are culled.
+      // Skip: nodes 0, 1, 2 hit, 3 and 4 missed (their boxes start beyond the hit).
+      expect(bvh.counters()).toEqual({ nodesVisited: 3, boxesTested: 5, trianglesTested: 1 });
+      // A ray that misses the root's box tests one box and enters nothing.
+      bvh.intersect({ origin: [-1, 5, 5], direction: [1, 0, 0] });
+      expect(bvh.counters()).toEqual({ nodesVisited: 3, boxesTested: 6, trianglesTested: 1 });
+      // occluded() counts too; intersect(ray, out) fills out.
+      expect(bvh.occluded(along)).toBe(true);
+      const out: Hit = { t: 0, triangle: -1, u: 0, v: 0 };
+      expect(bvh.intersect(along, out)).toBe(out);
+      // occluded() stops at the first hit: the stack walk has tested the root's box and both children
+      // of nodes 0 and 1 (5) by then, the skip walk only the boxes of nodes 0, 1 and 2 (3).
+      expect(bvh.counters()).toEqual({ nodesVisited: 9, boxesTested: traversal === 'stack' ? 16 : 14, trianglesTested: 3 });
+      // counters() is a copy; resetCounters() starts again from zero.
+      const copy = bvh.counters();
+      copy.nodesVisited = 1000;
+      expect(bvh.counters().nodesVisited).toBe(9);
+      bvh.resetCounters();
+      expect(bvh.counters()).toEqual({ nodesVisited: 0, boxesTested: 0, trianglesTested: 0 });
+    });
+  }
+
+  it('over many rays, the counters are the sums of the walks\' own counts, and an empty tree counts nothing', () => {
+    const mesh = randomSoup(500, 3, 0.2);
+    const bvh = new BVH(mesh, {});
+    const sum = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
+    const rays = raysFrom(100, 4, 2);
+    for (const r of rays) { bvh.intersect(r); traverseStack(bvh, r, false, undefined, sum); }
+    expect(bvh.counters()).toEqual(sum);
+    // Every inner node entered tests two boxes, and the root's box is tested once a ray.
+    expect(sum.boxesTested).toBeGreaterThan(sum.nodesVisited);
+    expect(sum.trianglesTested).toBeGreaterThan(0);
+    const empty = new BVH({ positions: new Float32Array(0), indices: new Uint32Array(0) });
+    empty.intersect(rays[0]);
+    expect(empty.counters()).toEqual({ nodesVisited: 0, boxesTested: 0, trianglesTested: 0 });
   });
 });

@@ -22,7 +22,9 @@ import { randomSoup } from '../../src/core/scenes/soup';
 const BUILDERS: BvhBuilder[] = ['median', 'binned', 'sweep', 'lbvh'];
 const coord = fc.double({ min: -2, max: 2, noNaN: true, noDefaultInfinity: true });
 const vec = fc.tuple(coord, coord, coord);
-const direction = vec.filter(([x, y, z]) => x !== 0 || y !== 0 || z !== 0);
+/** A structure built directly takes directions whose largest component is at least 2^-200 (geometry/range.ts). */
+const TINY = 2 ** -200;
+const direction = vec.filter(([x, y, z]) => Math.max(Math.abs(x), Math.abs(y), Math.abs(z)) >= TINY);
 
 /** A soup of random triangles, sometimes with shared vertices, duplicates and axis-aligned ones. */
 const scene = fc.record({
@@ -46,7 +48,7 @@ const scene = fc.record({
 const ray = fc.record({ origin: vec, direction, axis: fc.integer({ min: -1, max: 2 }), tMax: fc.constantFrom(Infinity, 1, 3) })
   .map(({ origin, direction: d, axis, tMax }): Ray => ({
     origin,
-    direction: axis < 0 ? d : ([0, 1, 2].map((k) => (k === axis ? (d[k] || 1) : 0)) as [number, number, number]),
+    direction: axis < 0 ? d : ([0, 1, 2].map((k) => (k === axis ? (Math.abs(d[k]) >= TINY ? d[k] : 1) : 0)) as [number, number, number]),
     tMax,
   }));
 

@@ -11,16 +11,18 @@
  */
 import type { Tracer } from '../trace';
 import type { TriangleMesh } from '../types';
-import { requireInteger } from '../errors';
+import { resolveOptions } from '../options';
+import { Budget } from '../budget';
+import { BVH_BUILD_SCHEMA } from './schema';
 import {
   computeSkipLinks, trimNodes, viewNodes, writeBounds, writeInner, writeLeaf,
-  roundDownF32, roundUpF32, MAX_LEAF_SIZE, MAX_PRIMITIVES, BYTES_PER_NODE_F32, BYTES_PER_NODE_F64,
+  roundDownF32, roundUpF32, MAX_PRIMITIVES, BYTES_PER_NODE_F32, BYTES_PER_NODE_F64,
   type BvhNodes, type BvhPrecision,
 } from './layout';
 import { rangeBounds, longestAxis } from './buildUtils';
 import { splitMedian, type MedianEvent } from './buildMedian';
 import { splitBinned, type BinnedEvent } from './buildBinned';
-import { createSweep, splitSweep, type SweepEvent } from './buildSweep';
+import { createSweep, splitSweep, sweepBytes, type SweepEvent } from './buildSweep';
 import { mortonOrder, splitLbvh, type LbvhEvent } from './buildLbvh';
 
 export type BvhBuilder = 'median' | 'binned' | 'sweep' | 'lbvh';
@@ -36,6 +38,8 @@ export interface BvhBuildOptions {
   leafSize?: number;
   /** Storage of node bounds. Default 'float32' (rounded outward, 32-byte nodes). */
   precision?: BvhPrecision;
+  /** The build's memory budget in bytes (nodes, leaf order, every builder's scratch). Default 256 MiB. */
+  maxBytes?: number;
 }
 
 export type ResolvedBuildOptions = Required<BvhBuildOptions>;
@@ -64,6 +68,8 @@ export interface BuildState {
   /** Written by a split: the axis and the plane position (for the events and the ordered traversal). */
   axis: number;
   position: number;
+  /** Counts every array the build allocates (options.maxBytes). */
+  budget: Budget;
   /** Builder-private data (the sweep's sorted lists, LBVH's Morton codes). */
   sweep?: ReturnType<typeof createSweep>;
   codes?: Uint32Array;
@@ -81,45 +87,61 @@ export type SplitFunction = (
   node: number, trace?: Tracer<BvhBuildEvent>,
 ) => number;
 
-export function resolveBuildOptions(options: BvhBuildOptions = {}): ResolvedBuildOptions {
-  if (options === null || typeof options !== 'object') throw new TypeError('options must be an object');
-  const builder = options.builder ?? 'binned';
-  if (!['median', 'binned', 'sweep', 'lbvh'].includes(builder)) {
-    throw new RangeError(`options.builder must be 'median', 'binned', 'sweep' or 'lbvh', got ${JSON.stringify(builder)}`);
-  }
-  const precision = options.precision ?? 'float32';
-  if (precision !== 'float32' && precision !== 'float64') {
-    throw new RangeError(`options.precision must be 'float32' or 'float64', got ${JSON.stringify(precision)}`);
-  }
-  const bins = requireInteger('options.bins', options.bins ?? 16, 2, 256);
-  const binAxes = options.binAxes ?? 'all';
-  if (binAxes !== 'all' && binAxes !== 'longest') {
-    throw new RangeError(`options.binAxes must be 'all' or 'longest', got ${JSON.stringify(binAxes)}`);
-  }
-  const leafSize = requireInteger('options.leafSize', options.leafSize ?? 4, 1, MAX_LEAF_SIZE);
-  return { builder, bins, binAxes, leafSize, precision };
+/**
+ * The build options with their defaults, checked against BVH_BUILD_SCHEMA
+ * (unknown keys, wrong types and values out of range are refused there).
+ */
+export function resolveBuildOptions(options?: BvhBuildOptions | null): ResolvedBuildOptions {
+  return buildOptionsOf(resolveOptions('bvh', BVH_BUILD_SCHEMA, options));
+}
+
+/** The build options out of options already checked by a schema that includes BVH_BUILD_SCHEMA. */
+export function buildOptionsOf(o: Record<string, unknown>): ResolvedBuildOptions {
+  return {
+    builder: o.builder as BvhBuilder, bins: o.bins as number, binAxes: o.binAxes as 'all' | 'longest',
+    leafSize: o.leafSize as number, precision: o.precision as BvhPrecision, maxBytes: o.maxBytes as number,
+  };
+}
+
+/** The budget of one build: what to change when it runs out is the same for every builder. */
+export function buildBudget(options: ResolvedBuildOptions): Budget {
+  return new Budget('bvh', options.maxBytes,
+    "The BVH needs memory in proportion to its triangles; use precision 'float32', or builder 'binned' or 'median' (the 'sweep' and 'lbvh' builders keep sorted copies)");
+}
+
+/** Bytes of one node in the storage of `precision`. */
+export function bytesPerNode(precision: BvhPrecision): number {
+  return precision === 'float32' ? BYTES_PER_NODE_F32 : BYTES_PER_NODE_F64;
 }
 
 /**
  * Builds the node arrays over primitive boxes (six numbers a primitive, as made
  * by meshBoxes or roundedBoxes for the chosen precision). The array is
- * permuted in place: pass one the caller does not need back.
+ * permuted in place: pass one the caller does not need back. `budget` (made
+ * from options.maxBytes if not given) counts every array before it is
+ * allocated, so a build past options.maxBytes stops with a RangeError first.
  */
-export function buildNodes(boxes: Float32Array | Float64Array, options: ResolvedBuildOptions, trace?: Tracer<BvhBuildEvent>): BvhNodes {
+export function buildNodes(
+  boxes: Float32Array | Float64Array, options: ResolvedBuildOptions, trace?: Tracer<BvhBuildEvent>, budget = buildBudget(options),
+): BvhNodes {
   const n = boxes.length / 6;
   if (n > MAX_PRIMITIVES) throw new RangeError(`a BVH holds at most ${MAX_PRIMITIVES} primitives, got ${n}`);
   // The nodes are written into scratch room for the most a tree can have (2n - 1)
   // and copied out at their real count at the end.
-  const nodes = scratchNodes(options.precision, Math.max(1, 2 * n - 1), n);
+  const capacity = Math.max(1, 2 * n - 1), nodeBytes = bytesPerNode(options.precision);
+  budget.take(capacity * nodeBytes, `room for ${capacity} nodes (2 x ${n} triangles - 1)`);
+  const nodes = scratchNodes(options.precision, capacity);
   if (n === 0) return trimNodes(nodes, 0);
+  budget.take(4 * n, 'the leaf order of the triangles');
   const refs = new Uint32Array(n);
   for (let i = 0; i < n; i++) refs[i] = i;
-  const state: BuildState = { boxes, refs, options, childBounds: new Float64Array(24), axis: 0, position: 0 };
+  const state: BuildState = { boxes, refs, options, budget, childBounds: new Float64Array(24), axis: 0, position: 0 };
   const split = prepareBuilder(state, trace);
 
   // The explicit stack of ranges still to build: 16 numbers an entry
   // (start, end, depth, parent or -1 for a left child / the root, box, centroid box).
   // It holds at most one pending right sibling a level, so it grows with the depth only.
+  budget.take(8 * 16 * 64, 'the stack of ranges to build');
   let stack = new Float64Array(16 * 64);
   const box = new Float64Array(6), centroid = new Float64Array(6), root = new Float64Array(12);
   rangeBounds(boxes, 0, n, root, 0);
@@ -159,7 +181,10 @@ export function buildNodes(boxes: Float32Array | Float64Array, options: Resolved
     }
     writeInner(nodes, node, state.axis, 0);
     trace?.({ step: 'split', node, depth, start, count, bounds: Array.from(box), axis: state.axis, position: state.position, leftCount: mid - start }); // @step split
-    if (16 * (sp + 2) > stack.length) { const grown = new Float64Array(stack.length * 2); grown.set(stack); stack = grown; }
+    if (16 * (sp + 2) > stack.length) {
+      budget.take(8 * stack.length * 2, 'the stack of ranges to build');
+      const grown = new Float64Array(stack.length * 2); grown.set(stack); stack = grown;
+    }
     // Push the right range first, so the left one is popped next and becomes node + 1.
     let r = 16 * sp;
     stack[r] = mid; stack[r + 1] = end; stack[r + 2] = depth + 1; stack[r + 3] = node;
@@ -169,6 +194,8 @@ export function buildNodes(boxes: Float32Array | Float64Array, options: Resolved
     for (let k = 0; k < 12; k++) stack[r + 4 + k] = state.childBounds[k];
     sp += 2;
   }
+  releaseBuilder(state);
+  budget.take(nodeCount * nodeBytes, `the ${nodeCount} nodes of the tree`);
   const trimmed = trimNodes(nodes, nodeCount);
   trimmed.triangles = refs;
   computeSkipLinks(trimmed);
@@ -181,9 +208,10 @@ export function buildNodes(boxes: Float32Array | Float64Array, options: Resolved
  * union of them) is exact in float32 and still contains its triangles; with
  * Float32Array positions the min and max already are float32 numbers.
  */
-export function meshBoxes(mesh: TriangleMesh, precision: BvhPrecision, scratch = false): Float32Array | Float64Array {
+export function meshBoxes(mesh: TriangleMesh, precision: BvhPrecision, scratch = false, budget?: Budget): Float32Array | Float64Array {
   const { positions: p, indices: ix } = mesh;
   const n = ix.length / 3;
+  budget?.take(6 * n * (precision === 'float32' ? 4 : 8), `the boxes of ${n} triangles`);
   const exact = precision === 'float64' || p instanceof Float32Array;
   const out = scratch ? scratchBoxes(precision, n) : precision === 'float32' ? new Float32Array(6 * n) : new Float64Array(6 * n);
   for (let t = 0; t < n; t++) {
@@ -237,10 +265,10 @@ function scratchBoxes(precision: BvhPrecision, count: number): Float32Array | Fl
   return precision === 'float32' ? new Float32Array(scratchBoxBuffer, 0, 6 * count) : new Float64Array(scratchBoxBuffer, 0, 6 * count);
 }
 
-function scratchNodes(precision: BvhPrecision, capacity: number, primitiveCount: number): BvhNodes {
-  const bytes = capacity * (precision === 'float32' ? BYTES_PER_NODE_F32 : BYTES_PER_NODE_F64);
-  scratchNodeBuffer = scratchBuffer(scratchNodeBuffer, bytes);
-  return viewNodes(precision, scratchNodeBuffer, 0, new Uint32Array(primitiveCount));
+function scratchNodes(precision: BvhPrecision, capacity: number): BvhNodes {
+  scratchNodeBuffer = scratchBuffer(scratchNodeBuffer, capacity * bytesPerNode(precision));
+  // The leaf order is the build's `refs`, set when the tree is done.
+  return viewNodes(precision, scratchNodeBuffer, 0, new Uint32Array(0));
 }
 
 function prepareBuilder(state: BuildState, trace?: Tracer<BvhBuildEvent>): SplitFunction {
@@ -250,4 +278,10 @@ function prepareBuilder(state: BuildState, trace?: Tracer<BvhBuildEvent>): Split
     case 'sweep': state.sweep = createSweep(state); return splitSweep;
     case 'lbvh': mortonOrder(state, trace); return splitLbvh;
   }
+}
+
+/** Gives back the builder-private arrays (the sweep's lists, LBVH's codes) once the tree is written. */
+function releaseBuilder(state: BuildState): void {
+  if (state.sweep) { state.budget.give(sweepBytes(state.sweep)); state.sweep = undefined; }
+  if (state.codes) { state.budget.give(state.codes.byteLength); state.codes = undefined; }
 }

@@ -25,17 +25,28 @@ export type LbvhEvent =
 
 const GRID = 1024; // 10 bits an axis
 
-/** Computes every primitive's Morton code and sorts the build arrays by it (radix sort, 3 passes of 10 bits). */
+/**
+ * Computes every primitive's Morton code and sorts the build arrays by it
+ * (radix sort, 3 passes of 10 bits). The codes stay for the splits (given
+ * back by the driver); the sort's second buffers and the copies for the
+ * permutation are temporaries, counted and given back here.
+ */
 export function mortonOrder(state: BuildState, trace?: Tracer<BvhBuildEvent>): void {
-  const { boxes, refs } = state;
+  const { boxes, refs, budget } = state;
   const n = refs.length;
+  const temporary = 3 * 4 * n + 4 * GRID + boxes.byteLength + refs.byteLength;
+  budget.take(4 * n, `the Morton codes of ${n} triangles`);
+  budget.take(temporary, `sorting ${n} Morton codes`);
   const c = new Float64Array(12);
   rangeBounds(boxes, 0, n, c, 0);
   const lo = [c[6], c[7], c[8]];
   const scale = [0, 1, 2].map((k) => (c[9 + k] > c[6 + k] ? GRID / (c[9 + k] - c[6 + k]) : 0));
   let codes = new Uint32Array(n), order = new Uint32Array(n);
-  const quantize = (i: number, k: number) =>
-    Math.min(GRID - 1, Math.floor(((boxes[6 * i + k] + boxes[6 * i + k + 3]) * 0.5 - lo[k]) * scale[k]));
+  // Clamped into the grid (and a NaN, which no finite scene makes, to cell 0: the encoder must get an integer).
+  const quantize = (i: number, k: number) => {
+    const q = Math.floor(((boxes[6 * i + k] + boxes[6 * i + k + 3]) * 0.5 - lo[k]) * scale[k]);
+    return q > 0 ? (q < GRID ? q : GRID - 1) : 0;
+  };
   for (let i = 0; i < n; i++) {
     codes[i] = mortonEncode3(quantize(i, 0), quantize(i, 1), quantize(i, 2));
     order[i] = i;
@@ -63,6 +74,7 @@ export function mortonOrder(state: BuildState, trace?: Tracer<BvhBuildEvent>): v
     refs[i] = oldRefs[from];
     for (let k = 0; k < 6; k++) boxes[6 * i + k] = oldBoxes[6 * from + k];
   }
+  budget.give(temporary);
   state.codes = codes;
   state.lbvhBounds = [lo[0], lo[1], lo[2], c[9], c[10], c[11]];
   trace?.({ step: 'morton', codes: Array.from(codes), order: Array.from(refs) }); // @step morton

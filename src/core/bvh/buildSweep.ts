@@ -13,6 +13,7 @@ import type { Tracer } from '../trace';
 import type { BuildState, BvhBuildEvent } from './build';
 import { rangeBounds } from './buildUtils';
 import { SAH_INTERSECTION_COST, SAH_TRAVERSAL_COST } from './layout';
+import { JS_SLOT_BYTES } from '../budget';
 
 export const BVH_SWEEP_STEPS = ['sweep-axis', 'sweep-best'] as const;
 export const bvhSweepSource = 'src/core/bvh/buildSweep.ts';
@@ -34,15 +35,26 @@ export interface SweepData {
   scratch: Uint32Array;
 }
 
-/** Sorts the primitive ids by centroid on each axis (ties by id, so the order is total). */
+/**
+ * Sorts the primitive ids by centroid on each axis (ties by id, so the order
+ * is total). Everything is counted in the build's budget first: the lists
+ * stay until the tree is done; the keys and the plain array that sorts them
+ * (with the sort's own buffer, about as large again) are given back after
+ * each axis.
+ */
 export function createSweep(state: BuildState): SweepData {
-  const n = state.refs.length, boxes = state.boxes;
+  const n = state.refs.length, boxes = state.boxes, budget = state.budget;
+  budget.take(sweepBytesOf(n, boxes.BYTES_PER_ELEMENT), `the sweep's three sorted lists of ${n} triangles and its scratch`);
+  const sortBytes = 8 * n + 2 * JS_SLOT_BYTES * n;
   const make = (axis: number) => {
+    budget.take(sortBytes, `sorting ${n} triangle centres`);
     const keys = new Float64Array(n);
     for (let i = 0; i < n; i++) keys[i] = boxes[6 * i + axis] + boxes[6 * i + axis + 3];
     const ids = Array.from({ length: n }, (_, i) => i);
     ids.sort((a, b) => keys[a] - keys[b] || a - b);
-    return Uint32Array.from(ids);
+    const list = Uint32Array.from(ids);
+    budget.give(sortBytes);
+    return list;
   };
   return {
     lists: [make(0), make(1), make(2)],
@@ -51,6 +63,16 @@ export function createSweep(state: BuildState): SweepData {
     isLeft: new Uint8Array(n),
     scratch: new Uint32Array(n),
   };
+}
+
+/** Bytes of the sweep's data for n primitives (boxes of `boxBytes` a number): three lists, a copy of the boxes, scratch. */
+function sweepBytesOf(n: number, boxBytes: number): number {
+  return 3 * 4 * n + 6 * boxBytes * n + 8 * (n + 1) + n + 4 * n;
+}
+
+/** Bytes of a sweep's data, to give back to the budget when the build is done. */
+export function sweepBytes(data: SweepData): number {
+  return sweepBytesOf(data.isLeft.length, data.boxesById.BYTES_PER_ELEMENT);
 }
 
 export function splitSweep(
@@ -110,13 +132,15 @@ function sweepAxis(list: Uint32Array, b: Float32Array | Float64Array, rightCost:
   }
   x0 = y0 = z0 = Infinity; x1 = y1 = z1 = -Infinity;
   let best = Infinity, bestK = 0;
+  // The constants in locals: an imported binding can be a getter call in this loop (tsx's transform).
+  const cTrav = SAH_TRAVERSAL_COST, cIsect = SAH_INTERSECTION_COST;
   for (let k = 1; k < count; k++) {
     const p = 6 * list[start + k - 1];
     if (b[p] < x0) x0 = b[p]; if (b[p + 1] < y0) y0 = b[p + 1]; if (b[p + 2] < z0) z0 = b[p + 2];
     if (b[p + 3] > x1) x1 = b[p + 3]; if (b[p + 4] > y1) y1 = b[p + 4]; if (b[p + 5] > z1) z1 = b[p + 5];
     const cost = nodeArea > 0
-      ? SAH_TRAVERSAL_COST + SAH_INTERSECTION_COST * (area(x0, y0, z0, x1, y1, z1) * k + rightCost[k]) / nodeArea
-      : SAH_TRAVERSAL_COST + SAH_INTERSECTION_COST * count;
+      ? cTrav + cIsect * (area(x0, y0, z0, x1, y1, z1) * k + rightCost[k]) / nodeArea
+      : cTrav + cIsect * count;
     if (cost < best) { best = cost; bestK = k; }
   }
   sweepResult.leftCount = bestK;

@@ -8,17 +8,27 @@
  * was measured too: no faster on the bench's meshes, three times the memory,
  * and a slower build.)
  *
- * Options (defaults in brackets):
+ * Options (defaults in brackets; schema.ts says what each means, and
+ * resolveOptions checks them against it):
  *   builder   'median' | 'binned' | 'sweep' | 'lbvh'   ['binned']
  *   bins      2..256, for 'binned'                     [16]
+ *   binAxes   'all' | 'longest', for 'binned'          ['all']
  *   leafSize  1..16, at most this many triangles a leaf [4]
  *   precision 'float32' | 'float64' node bounds         ['float32']
  *   traversal 'stack' | 'skip'                          ['stack']
+ *   maxBytes  the build's memory budget                 [256 MiB]
+ *
+ * The queries count their work (counters(): nodes entered, boxes tested,
+ * triangles tested); the walks keep the counts in locals and add them here
+ * once a ray.
  */
-import type { Hit, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
+import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
 import type { Tracer } from '../trace';
 import { validateMesh } from '../geometry/validate';
-import { buildNodes, meshBoxes, resolveBuildOptions, type BvhBuildEvent, type BvhBuildOptions } from './build';
+import { FLOAT32_EXPONENT_LIMIT, largestMagnitude, requireRawRange } from '../geometry/range';
+import { resolveOptions } from '../options';
+import { buildBudget, buildNodes, buildOptionsOf, meshBoxes, type BvhBuildEvent, type BvhBuildOptions } from './build';
+import { BVH_SCHEMA } from './schema';
 import { maxDepthOf, sahCost, isLeaf, type BvhNodes } from './layout';
 import { traverseStack } from './traverseStack';
 import { traverseSkip } from './traverseSkip';
@@ -49,40 +59,60 @@ export class BVH implements RayAccelerator, BvhMeshData {
   private readonly depth: number;
   private cachedSah = NaN;
 
-  constructor(mesh: TriangleMesh, options: BvhOptions = {}, trace?: Tracer<BvhBuildEvent>) {
+  constructor(mesh: TriangleMesh, options?: BvhOptions | null, trace?: Tracer<BvhBuildEvent>) {
     validateMesh(mesh);
-    const traversal = options?.traversal ?? 'stack';
-    if (traversal !== 'stack' && traversal !== 'skip') {
-      throw new RangeError(`options.traversal must be 'stack' or 'skip', got ${JSON.stringify(traversal)}`);
-    }
-    const resolved = resolveBuildOptions(options);
+    const checked = resolveOptions('bvh', BVH_SCHEMA, options);
+    const resolved = buildOptionsOf(checked);
+    const traversal = checked.traversal as BvhTraversal;
     this.options = { ...resolved, traversal };
     this.traversal = traversal;
+    // float32 boxes of a scene below 2^-90 or above 2^90 would lose their bits (or round to zero).
+    if (resolved.precision === 'float32') {
+      requireRawRange(largestMagnitude(mesh.positions), 'bvh', FLOAT32_EXPONENT_LIMIT, "float32 node boxes (or use precision: 'float64')");
+    }
+    const budget = buildBudget(resolved);
     // The boxes live in the builder's reused scratch memory: the build permutes them and is done with them.
-    this.nodes = buildNodes(meshBoxes(mesh, resolved.precision, true), resolved, trace);
+    this.nodes = buildNodes(meshBoxes(mesh, resolved.precision, true, budget), resolved, trace, budget);
     this.positions = mesh.positions;
     const tris = this.nodes.triangles, ix = mesh.indices;
+    budget.take(12 * tris.length, `the leaf-ordered vertex indices of ${tris.length} triangles`);
     this.leafIndices = new Uint32Array(tris.length * 3);
     for (let i = 0; i < tris.length; i++) {
       const t = 3 * tris[i];
       this.leafIndices[3 * i] = ix[t]; this.leafIndices[3 * i + 1] = ix[t + 1]; this.leafIndices[3 * i + 2] = ix[t + 2];
     }
+    budget.take(4 * this.nodes.nodeCount, 'measuring the depth of the tree');
     this.depth = maxDepthOf(this.nodes);
+    budget.give(4 * this.nodes.nodeCount);
     this.stack = new Uint32Array(this.depth + 2);
   }
 
   /** The nearest hit; with `out`, written into it (no allocation a ray) and returned. */
   intersect(ray: Ray, out?: Hit): Hit | null {
-    return this.traversal === 'stack' ? traverseStack(this, ray, false, undefined, undefined, out) : traverseSkip(this, ray, false, undefined, undefined, out);
+    const c = this.queryCounters;
+    return this.traversal === 'stack' ? traverseStack(this, ray, false, undefined, c, out) : traverseSkip(this, ray, false, undefined, c, out);
   }
 
   occluded(ray: Ray): boolean {
-    const out = this.shadowHit;
-    return (this.traversal === 'stack' ? traverseStack(this, ray, true, undefined, undefined, out) : traverseSkip(this, ray, true, undefined, undefined, out)) !== null;
+    const out = this.shadowHit, c = this.queryCounters;
+    return (this.traversal === 'stack' ? traverseStack(this, ray, true, undefined, c, out) : traverseSkip(this, ray, true, undefined, c, out)) !== null;
+  }
+
+  /** The work of every query since the build or the last resetCounters(). */
+  counters(): QueryCounters {
+    const c = this.queryCounters;
+    return { nodesVisited: c.nodesVisited, boxesTested: c.boxesTested, trianglesTested: c.trianglesTested };
+  }
+
+  resetCounters(): void {
+    const c = this.queryCounters;
+    c.nodesVisited = 0; c.boxesTested = 0; c.trianglesTested = 0;
   }
 
   /** Scratch for occluded(): a shadow ray needs only whether, not where. */
   private readonly shadowHit: Hit = { t: 0, triangle: -1, u: 0, v: 0 };
+  /** Added to by each query (the walks count in locals, and add once a ray). */
+  private readonly queryCounters: QueryCounters = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
 
   stats(): StructureStats {
     const n = this.nodes;
@@ -101,6 +131,6 @@ export class BVH implements RayAccelerator, BvhMeshData {
 }
 
 /** Builds a BVH over `mesh` (see the options above); `trace` records the build steps. */
-export function buildBvh(mesh: TriangleMesh, options: BvhOptions = {}, trace?: Tracer<BvhBuildEvent>): BVH {
+export function buildBvh(mesh: TriangleMesh, options?: BvhOptions | null, trace?: Tracer<BvhBuildEvent>): BVH {
   return new BVH(mesh, options, trace);
 }

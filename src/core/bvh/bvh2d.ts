@@ -16,7 +16,7 @@ import type { Vec2 } from '../types';
 import type { Box2 } from '../scenes/scenes2d';
 import type { Tracer } from '../trace';
 import { describe } from '../errors';
-import { buildNodes, resolveBuildOptions, roundedBoxes, type BvhBuildEvent, type BvhBuildOptions } from './build';
+import { buildBudget, buildNodes, resolveBuildOptions, roundedBoxes, type BvhBuildEvent, type BvhBuildOptions } from './build';
 import { isLeaf, leafCount, leafFirst, skipLinkOf, type BvhNodes } from './layout';
 
 export interface Circle2 {
@@ -34,8 +34,11 @@ export interface Bvh2D {
 }
 
 /** Builds a 2D BVH over boxes or circles (all of one kind). Options as for the 3D BVH. */
-export function buildBvh2D(items: Box2[] | Circle2[], options: BvhBuildOptions = {}, trace?: Tracer<BvhBuildEvent>): Bvh2D {
+export function buildBvh2D(items: Box2[] | Circle2[], options?: BvhBuildOptions | null, trace?: Tracer<BvhBuildEvent>): Bvh2D {
   if (!Array.isArray(items)) throw new TypeError(`items must be an array of boxes { min, max } or circles { centre, radius }, got ${describe(items)}`);
+  const resolved = resolveBuildOptions(options);
+  const budget = buildBudget(resolved);
+  budget.take(6 * 8 * items.length * 2, `the boxes of ${items.length} items`);
   const kind = items.length > 0 && 'centre' in (items[0] as object) ? 'circles' : 'boxes';
   const boxes = new Float64Array(6 * items.length);
   items.forEach((item, i) => {
@@ -54,8 +57,7 @@ export function buildBvh2D(items: Box2[] | Circle2[], options: BvhBuildOptions =
       boxes.set([x0, y0, 0, x1, y1, 0], 6 * i);
     }
   });
-  const resolved = resolveBuildOptions(options);
-  const nodes = buildNodes(roundedBoxes(boxes, resolved.precision), resolved, trace);
+  const nodes = buildNodes(roundedBoxes(boxes, resolved.precision), resolved, trace, budget);
   return { kind, nodes, circles: nodeCircles(nodes, items, kind), items };
 }
 

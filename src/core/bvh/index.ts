@@ -1,5 +1,6 @@
 /** The BVH's public API (re-exported from src/core/index.ts). */
 export { BVH, buildBvh, type BvhOptions, type BvhTraversal, type BvhMeshData } from './bvh';
+export { BVH_SCHEMA, BVH_BUILD_SCHEMA } from './schema';
 export {
   buildNodes as buildBvhNodes, resolveBuildOptions as resolveBvhBuildOptions, releaseBuildScratch as releaseBvhBuildScratch, BVH_BUILD_STEPS, bvhBuildSource,
   type BvhBuilder, type BvhBuildOptions, type BvhBuildEvent,

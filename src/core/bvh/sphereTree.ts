@@ -20,7 +20,7 @@ import { prepareRay, emptyPreparedRay, type PreparedRay } from '../geometry/ray'
 import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
 import { LEAF_FLAG, isLeaf, leafCount, leafFirst, roundUpF32, type BvhNodes } from './layout';
 import type { BvhMeshData } from './bvh';
-import type { TraversalCounters } from './traverseStack';
+import { CULL_SCALE, CULL_SHRINK, cullBound, type TraversalCounters } from './traverseStack';
 
 export const SPHERE_STEPS = ['root', 'visit', 'push', 'pop', 'leaf-test', 'hit', 'done'] as const;
 export const sphereTreeSource = 'src/core/bvh/sphereTree.ts';
@@ -125,7 +125,11 @@ const scratchRay = emptyPreparedRay();
 const scratchHit = emptyTriangleHit();
 let stackT = new Float64Array(64);
 
-/** Ray traversal of the sphere tree: the same loop as traverseStack, with spheres for boxes. */
+/**
+ * Ray traversal of the sphere tree: the same loop as traverseStack, with
+ * spheres for boxes (boxesTested counts the sphere tests), and the same hair
+ * past the closest hit for ties.
+ */
 export function traverseSphereTree(
   tree: SphereTree, bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<SphereEvent>, counters?: TraversalCounters,
 ): Hit | null {
@@ -137,17 +141,18 @@ export function traverseSphereTree(
   const tStack = stackT;
   const tMin = r.tMin;
   let tClosest = r.tMax, bestTri = -1, bestU = 0, bestV = 0;
-  let visited = 1, tested = 0, sp = 0, node = 0;
-  const tEntry = nodeCount > 0 ? sphereEntry(r, s[0], s[1], s[2], s[3], tMin, tClosest) : Infinity;
+  let tCull = cullBound(tClosest);
+  let spheres = 1, leaves = 0, tested = 0, sp = 0, node = 0;
+  const tEntry = nodeCount > 0 ? sphereEntry(r, s[0], s[1], s[2], s[3], tMin, tCull) : Infinity;
   trace?.({ step: 'root', node, hit: tEntry !== Infinity, tEntry }); // @step root
   if (tEntry === Infinity) sp = -1;
   while (sp >= 0) {
     const word = w[node * wordStride + wordOffset + 1];
     if ((word & LEAF_FLAG) === 0) {
       const left = node + 1, right = (word & 0x7fffffff) >>> 2;
-      const tLeft = sphereEntry(r, s[4 * left], s[4 * left + 1], s[4 * left + 2], s[4 * left + 3], tMin, tClosest);
-      const tRight = sphereEntry(r, s[4 * right], s[4 * right + 1], s[4 * right + 2], s[4 * right + 3], tMin, tClosest);
-      visited += 2;
+      const tLeft = sphereEntry(r, s[4 * left], s[4 * left + 1], s[4 * left + 2], s[4 * left + 3], tMin, tCull);
+      const tRight = sphereEntry(r, s[4 * right], s[4 * right + 1], s[4 * right + 2], s[4 * right + 3], tMin, tCull);
+      spheres += 2;
       trace?.({ step: 'visit', node, left, right, tLeft, tRight, stack: Array.from(stack.subarray(0, sp)) }); // @step visit
       if (tLeft !== Infinity && tRight !== Infinity) {
         const leftFirst = tLeft <= tRight;
@@ -161,12 +166,14 @@ export function traverseSphereTree(
       if (tRight !== Infinity) { node = right; continue; }
     } else {
       const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
+      leaves++;
       for (let i = first; i < end; i++) {
         const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
         tested++;
         trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
         if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {
           tClosest = scratchHit.t; bestTri = triangles[i]; bestU = scratchHit.u; bestV = scratchHit.v;
+          tCull = tClosest >= 0 ? tClosest * CULL_SCALE : tClosest * CULL_SHRINK;
           trace?.({ step: 'hit', node, triangle: bestTri, t: tClosest }); // @step hit
           if (anyHit) break;
         }
@@ -176,14 +183,14 @@ export function traverseSphereTree(
     let next = -1;
     while (sp > 0) {
       sp--;
-      const culled = tStack[sp] > tClosest;
+      const culled = tStack[sp] > tCull;
       trace?.({ step: 'pop', node: stack[sp], tEntry: tStack[sp], culled, stack: Array.from(stack.subarray(0, sp)) }); // @step pop
       if (!culled) { next = stack[sp]; break; }
     }
     if (next < 0) break;
     node = next;
   }
-  if (counters) { counters.nodesVisited += nodeCount > 0 ? visited : 0; counters.trianglesTested += tested; }
+  if (counters && nodeCount > 0) { counters.nodesVisited += (spheres - 1) / 2 + leaves; counters.boxesTested += spheres; counters.trianglesTested += tested; }
   trace?.({ step: 'done', triangle: bestTri, t: bestTri >= 0 ? tClosest : Infinity }); // @step done
   return bestTri >= 0 ? { t: tClosest, triangle: bestTri, u: bestU, v: bestV } : null;
 }

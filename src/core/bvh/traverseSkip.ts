@@ -6,7 +6,8 @@
  * the right"). Box hit: go on to node + 1 (the left child). Box miss, or a leaf
  * done: jump to the skipLink. The skipLink of the last subtree is nodeCount,
  * the end. No stack at all (what GPU tracers of the time needed), at the price
- * of a fixed order: the near child is not chosen by the ray.
+ * of a fixed order: the near child is not chosen by the ray. Boxes are tested
+ * up to a hair past the closest hit, as in traverseStack (ties go to the lower index).
  */
 import type { Hit, Ray } from '../types';
 import type { Tracer } from '../trace';
@@ -14,7 +15,7 @@ import { prepareRay, emptyPreparedRay, boxEntry } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
 import { LEAF_FLAG } from './layout';
 import type { BvhMeshData } from './bvh';
-import type { TraversalCounters } from './traverseStack';
+import { CULL_SCALE, CULL_SHRINK, cullBound, type TraversalCounters } from './traverseStack';
 
 export const BVH_SKIP_STEPS = ['box-hit', 'box-miss', 'leaf-test', 'hit', 'done'] as const;
 export const bvhSkipSource = 'src/core/bvh/traverseSkip.ts';
@@ -43,13 +44,17 @@ export function traverseSkip(
   const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz, nx = r.nearX, ny = r.nearY, nz = r.nearZ;
   const tMin = r.tMin;
   let tClosest = r.tMax, bestTri = -1, bestU = 0, bestV = 0;
-  let visited = 0, tested = 0;
+  // Boxes are tested up to tCull, a hair past tClosest: a box tying with the closest hit is still entered.
+  let tCull = cullBound(tClosest);
+  // The counts: boxes tested (one a node reached), boxes missed, triangles tested.
+  let boxes = 0, missed = 0, tested = 0;
   let node = 0;
   while (node < nodeCount) {
     const f = node * floatStride, wi = node * wordStride + wordOffset;
-    const tEntry = boxEntry(b, f, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tClosest);
-    visited++;
+    const tEntry = boxEntry(b, f, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tCull);
+    boxes++;
     if (tEntry === Infinity) {
+      missed++;
       trace?.({ step: 'box-miss', node, next: w[wi] }); // @step box-miss
       node = w[wi];
       continue;
@@ -68,6 +73,7 @@ export function traverseSkip(
       trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
       if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {
         tClosest = scratchHit.t; bestTri = triangles[i]; bestU = scratchHit.u; bestV = scratchHit.v;
+        tCull = tClosest >= 0 ? tClosest * CULL_SCALE : tClosest * CULL_SHRINK;
         trace?.({ step: 'hit', node, triangle: bestTri, t: tClosest }); // @step hit
         if (anyHit) break;
       }
@@ -75,7 +81,8 @@ export function traverseSkip(
     if (anyHit && bestTri >= 0) break;
     node = w[wi];
   }
-  if (counters) { counters.nodesVisited += visited; counters.trianglesTested += tested; }
+  // A node is entered when the ray meets its box.
+  if (counters) { counters.nodesVisited += boxes - missed; counters.boxesTested += boxes; counters.trianglesTested += tested; }
   trace?.({ step: 'done', triangle: bestTri, t: bestTri >= 0 ? tClosest : Infinity }); // @step done
   if (bestTri < 0) return null;
   if (!out) return { t: tClosest, triangle: bestTri, u: bestU, v: bestV };

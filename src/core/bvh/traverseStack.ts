@@ -9,13 +9,18 @@
  * the same on every run.)
  *
  * `anyHit` (shadow rays) returns the first hit found, in no particular order.
- * Ties at equal t go to the lower triangle index, as in BruteForce.
+ * Ties at equal t go to the lower triangle index, as in BruteForce. For that
+ * the boxes are tested against tCull, the closest hit widened by a hair
+ * (CULL_SLACK): a box's entry and a triangle's t are rounded differently, so a
+ * box holding a triangle at exactly the closest t can compute an entry an ulp
+ * beyond it. Without the hair that box is dropped, and a copy of the wall
+ * with the lower index is never tested (a higher index wins the tie).
  *
  * Nothing is allocated per node or per ray: the ray is prepared into one
  * scratch object, the stack is the BVH's own, and with `out` the hit is
  * written into the caller's object.
  */
-import type { Hit, Ray } from '../types';
+import type { Hit, QueryCounters, Ray } from '../types';
 import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, boxEntry } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
@@ -39,10 +44,28 @@ export type BvhStackEvent =
   | { step: 'hit'; node: number; triangle: number; t: number }
   | { step: 'done'; triangle: number; t: number };
 
-/** Node visits (box tests) and triangle tests, added to by a traversal when given. */
-export interface TraversalCounters {
-  nodesVisited: number;
-  trianglesTested: number;
+/**
+ * The work of a walk, added to once a ray when given: nodes entered, boxes
+ * tested (both children of each inner node entered, and the root's), triangles tested.
+ */
+export type TraversalCounters = QueryCounters;
+
+/**
+ * How far past the closest hit a box may start and still be entered, relative
+ * to t: 2^-32. A box's entry and a triangle's t are rounded differently; at a
+ * tie they differ by an ulp or two, and for a ray that grazes a wall (the
+ * triangle's t is then less accurate) by up to about 2^-38 in a measurement of
+ * 400 000 random rays in a box room. 2^-32 covers that with room to spare and
+ * is far too little to enter a box that does not touch the hit.
+ * Widening moves the bound away from tMin: up for t >= 0, towards zero below.
+ */
+export const CULL_SLACK = 2 ** -32;
+export const CULL_SCALE = 1 + CULL_SLACK;
+export const CULL_SHRINK = 1 - CULL_SLACK;
+
+/** The bound the boxes are tested against when the closest hit so far is at t. */
+export function cullBound(t: number): number {
+  return t >= 0 ? t * CULL_SCALE : t * CULL_SHRINK;
 }
 
 const FIRST_MASK = (1 << 27) - 1;
@@ -62,10 +85,13 @@ export function traverseStack(
   const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz, nx = r.nearX, ny = r.nearY, nz = r.nearZ;
   const tMin = r.tMin;
   let tClosest = r.tMax, bestTri = -1, bestU = 0, bestV = 0;
-  let visited = 1, tested = 0;
+  // Boxes are tested up to tCull, a hair past tClosest: a box tying with the closest hit is still entered.
+  let tCull = cullBound(tClosest);
+  // The counts: boxes tested (the root's, then two an inner node), leaves entered, triangles tested.
+  let boxes = 1, leaves = 0, tested = 0;
   let sp = 0, node = 0;
   // The root's box first: a ray that misses it is done.
-  const tEntry = nodeCount > 0 ? boxEntry(b, 0, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tClosest) : Infinity;
+  const tEntry = nodeCount > 0 ? boxEntry(b, 0, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tCull) : Infinity;
   trace?.({ step: 'root', node, hit: tEntry !== Infinity, tEntry }); // @step root
   if (tEntry === Infinity) sp = -1;
   while (sp >= 0) {
@@ -73,9 +99,9 @@ export function traverseStack(
     if ((word & LEAF_FLAG) === 0) {
       // Inner node: test both children, go to the nearer, keep the farther for later.
       const left = node + 1, right = (word & 0x7fffffff) >>> 2;
-      const tLeft = boxEntry(b, left * floatStride, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tClosest);
-      const tRight = boxEntry(b, right * floatStride, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tClosest);
-      visited += 2;
+      const tLeft = boxEntry(b, left * floatStride, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tCull);
+      const tRight = boxEntry(b, right * floatStride, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tCull);
+      boxes += 2;
       trace?.({ step: 'visit', node, left, right, tLeft, tRight, stack: Array.from(stack.subarray(0, sp)) }); // @step visit
       if (tLeft !== Infinity && tRight !== Infinity) {
         const leftFirst = tLeft <= tRight;
@@ -90,12 +116,14 @@ export function traverseStack(
     } else {
       // Leaf: test its triangles, keeping the closest (ties to the lower index).
       const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
+      leaves++;
       for (let i = first; i < end; i++) {
         const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
         tested++;
         trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
         if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {
           tClosest = scratchHit.t; bestTri = triangles[i]; bestU = scratchHit.u; bestV = scratchHit.v;
+          tCull = tClosest >= 0 ? tClosest * CULL_SCALE : tClosest * CULL_SHRINK;
           trace?.({ step: 'hit', node, triangle: bestTri, t: tClosest }); // @step hit
           if (anyHit) break;
         }
@@ -106,14 +134,15 @@ export function traverseStack(
     let next = -1;
     while (sp > 0) {
       sp--;
-      const culled = tStack[sp] > tClosest;
+      const culled = tStack[sp] > tCull;
       trace?.({ step: 'pop', node: stack[sp], tEntry: tStack[sp], culled, stack: Array.from(stack.subarray(0, sp)) }); // @step pop
       if (!culled) { next = stack[sp]; break; }
     }
     if (next < 0) break;
     node = next;
   }
-  if (counters) { counters.nodesVisited += nodeCount > 0 ? visited : 0; counters.trianglesTested += tested; }
+  // Each inner node entered tested two boxes: (boxes - 1) / 2 of them, and the leaves.
+  if (counters && nodeCount > 0) { counters.nodesVisited += (boxes - 1) / 2 + leaves; counters.boxesTested += boxes; counters.trianglesTested += tested; }
   trace?.({ step: 'done', triangle: bestTri, t: bestTri >= 0 ? tClosest : Infinity }); // @step done
   if (bestTri < 0) return null;
   if (!out) return { t: tClosest, triangle: bestTri, u: bestU, v: bestV };

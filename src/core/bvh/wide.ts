@@ -26,6 +26,8 @@ import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, SLAB_FAR_SCALE, SLAB_FAR_SHRINK } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
 import { LEAF_FLAG, isLeaf, rightChild, type BvhNodes, type BvhPrecision } from './layout';
+// The slack of the binary walk: a box tying with the closest hit is still entered (see CULL_SLACK there).
+import { CULL_SCALE, CULL_SHRINK } from './traverseStack';
 
 export const WIDE_EMPTY = 0xffffffff;
 export const BYTES_PER_WIDE_NODE_F32 = 112;
@@ -142,8 +144,6 @@ export type WideTraversalEvent =
   | { step: 'leaf4'; first: number; count: number; triangle: number; t: number }
   | { step: 'done4'; triangle: number; t: number };
 
-/** The slack of traverseStack: a box tying with the closest hit is still entered (see CULL_SLACK there). */
-const CULL_SCALE = 1 + 2 ** -50, CULL_SHRINK = 1 - 2 ** -50;
 
 const scratchRay = emptyPreparedRay();
 const scratchHit = emptyTriangleHit();

@@ -46,8 +46,8 @@ class BvhSpheresWidget implements Widget {
   private readonly spheres: SphereTree;
   private readonly nodes: BvhViewNode[];
   private events: BvhSphereEvent[] = [];
-  private boxCounters: BvhTraversalCounters = { nodesVisited: 0, trianglesTested: 0 };
-  private sphereCounters: BvhTraversalCounters = { nodesVisited: 0, trianglesTested: 0 };
+  private boxCounters: BvhTraversalCounters = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
+  private sphereCounters: BvhTraversalCounters = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
   private ray: Ray = { origin: [-0.05, 0.18, 0], direction: [1, 0.55, 0] };
 
   constructor(private readonly v: { count: number; seed: number; step: number }, private readonly ctx: WidgetContext) {
@@ -86,8 +86,8 @@ class BvhSpheresWidget implements Widget {
   }
 
   private rerecord(step: number): void {
-    this.boxCounters = { nodesVisited: 0, trianglesTested: 0 };
-    this.sphereCounters = { nodesVisited: 0, trianglesTested: 0 };
+    this.boxCounters = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
+    this.sphereCounters = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
     traverseBvhStack(this.scene.bvh, this.ray, false, undefined, this.boxCounters);
     this.events = record<BvhSphereEvent, unknown>((trace) => traverseSphereTree(this.spheres, this.scene.bvh, this.ray, false, trace, this.sphereCounters)).events;
     this.cursor.reset(this.events.length, step);

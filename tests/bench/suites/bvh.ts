@@ -131,7 +131,7 @@ function rayAnatomy(quick: boolean): BenchTable {
   const { bounds: b, nodeCount, floatStride } = bvh.nodes;
   const triangleCount = mesh.indices.length / 3;
   for (const [name, rays] of [['primary', strided(primaryRays(bounds, 300, 300), count)], ['random', randomRays(bounds, count)]] as const) {
-    const counters = { nodesVisited: 0, trianglesTested: 0 };
+    const counters = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
     for (let i = 0; i < rays.count; i++) traverseStack(bvh, rayAt(rays, i, ray), false, undefined, counters);
     const perRay = (ms: number) => (ms * 1e6) / rays.count;
     const walk = perRay(timeIt(() => { for (let i = 0; i < rays.count; i++) bvh.intersect(rayAt(rays, i, ray), out); }));
@@ -157,7 +157,7 @@ function rayAnatomy(quick: boolean): BenchTable {
       }
       blackhole.value += s;
     }) * 1e6 / (sweepRays.count * nodeCount);
-    const boxes = counters.nodesVisited / rays.count, triangles = counters.trianglesTested / rays.count;
+    const boxes = counters.boxesTested / rays.count, triangles = counters.trianglesTested / rays.count;
     table.rows.push([name, boxes, triangles, walk, setup, triangle, (walk - setup - triangles * triangle) / boxes, plain]);
   }
   return table;
@@ -311,7 +311,7 @@ export const bvhSuite: BenchSuite = {
     const boxTree = new BVH(scene.mesh, ours);
     const sphereTree = buildSphereTree(boxTree);
     const few = strided(rays, quick ? 5_000 : 50_000);
-    const boxCount = { nodesVisited: 0, trianglesTested: 0 }, sphereCount = { nodesVisited: 0, trianglesTested: 0 };
+    const boxCount = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 }, sphereCount = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
     const probe: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
     let t0 = performance.now();
     for (let i = 0; i < few.count; i++) traverseStack(boxTree, rayAt(few, i, probe), false, undefined, boxCount);
@@ -324,8 +324,8 @@ export const bvhSuite: BenchSuite = {
       title: `AABB tree vs sphere tree, same partition, ${scene.name} (${few.count} primary rays)`,
       columns: ['volume', 'sum of surface areas', 'sum of volumes', 'nodes visited / ray', 'triangles tested / ray', 'Mrays/s'],
       rows: [
-        ['boxes', tight.boxArea, tight.boxVolume, boxCount.nodesVisited / few.count, boxCount.trianglesTested / few.count, few.count / boxMs / 1000],
-        ['spheres', tight.sphereArea, tight.sphereVolume, sphereCount.nodesVisited / few.count, sphereCount.trianglesTested / few.count, few.count / sphereMs / 1000],
+        ['boxes', tight.boxArea, tight.boxVolume, boxCount.boxesTested / few.count, boxCount.trianglesTested / few.count, few.count / boxMs / 1000],
+        ['spheres', tight.sphereArea, tight.sphereVolume, sphereCount.boxesTested / few.count, sphereCount.trianglesTested / few.count, few.count / sphereMs / 1000],
       ],
     };
     return [versus, build, trade, table, spheres, rayAnatomy(quick)];
