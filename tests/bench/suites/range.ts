@@ -39,8 +39,9 @@ function baseScene(): { mesh: TriangleMesh; rays: Ray[] } {
 
 function probe(build: (m: TriangleMesh) => RayAccelerator, mesh: TriangleMesh, rays: Ray[], want: (Hit | null)[], k: number): Outcome {
   const positions = Float64Array.from(mesh.positions, (x) => scaleBy(x, k));
-  // Below about 2^-1000 the scaled coordinates themselves lose bits (subnormals): no exact answer to compare with.
-  if (positions.some((x, i) => scaleBy(x, -k) !== mesh.positions[i])) return 'unrepresentable';
+  // Below about 2^-1000 the scaled coordinates (of the scene or of the rays) lose bits (subnormals): no exact answer to compare with.
+  const exact = (x: number) => scaleBy(scaleBy(x, k), -k) === x;
+  if (!mesh.positions.every(exact) || !rays.every((r) => r.origin.every(exact) && r.direction.every(exact))) return 'unrepresentable';
   let structure: RayAccelerator;
   try { structure = build({ positions, indices: mesh.indices }); } catch (e) { return e instanceof RangeError ? 'refused' : 'wrong'; }
   try {
@@ -107,7 +108,7 @@ export const rangeSuite: BenchSuite = {
         `k from ${ks[0]} to ${ks[ks.length - 1]} in steps of ${step}: a soup of 60 triangles with coordinates from 2^-8 to 2 scaled by 2^k, and 24 rays aimed at triangles scaled alike.`,
         '"exact": every hit equal (triangle, t, u, v) to the answer at scale 1; "refused": a RangeError that names the extent and the supported range.',
         `Built directly, a structure takes scenes within 2^±${RAW_EXPONENT_LIMIT} (float32 storage within 2^±${FLOAT32_EXPONENT_LIMIT}); the registry rescales scenes outside 2^±${RESCALE_EXPONENT_LIMIT} by a power of two, which is exact.`,
-        'Below about 2^-1000 the scaled scene itself is no longer exact (its coordinates become subnormal numbers), so those scales are not judged.',
+        'Below about 2^-1000 the scaled scene or rays are no longer exact themselves (their coordinates become subnormal numbers and lose bits), so those scales are not judged.',
         wrongCount === 0 ? 'No structure gave a wrong answer anywhere: each either answered exactly or refused.' : `WRONG ANSWERS: ${wrongCount} probes.`,
       ],
     };
