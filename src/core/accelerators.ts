@@ -15,7 +15,7 @@
 import type { AcceleratorFactory, RayAccelerator, TriangleMesh } from './types';
 import { registerSchema, resolveOptions, type OptionSchema } from './options';
 import { RangeSafeAccelerator } from './rangeSafe';
-import { BruteForce } from './brute/brute';
+import { BruteForce, BRUTE_SCHEMA } from './brute/brute';
 import { BVH } from './bvh/bvh';
 import { BVH_SCHEMA } from './bvh/schema';
 import { Bih } from './bih/bih';
@@ -37,7 +37,7 @@ export interface AcceleratorEntry {
 }
 
 const entries = {
-  brute: { title: { en: 'Brute force', ru: 'Полный перебор' }, schema: {}, build: (mesh) => new BruteForce(mesh) },
+  brute: { title: { en: 'Brute force', ru: 'Полный перебор' }, schema: BRUTE_SCHEMA, build: (mesh, o) => new BruteForce(mesh, o) },
   bvh: { title: { en: 'BVH', ru: 'BVH' }, schema: BVH_SCHEMA, build: (mesh, o) => new BVH(mesh, o) },
   bih: { title: { en: 'BIH', ru: 'BIH' }, schema: BIH_SCHEMA, build: (mesh, o) => new Bih(mesh, o) },
   grid: { title: { en: 'Regular grid', ru: 'Регулярная сетка' }, schema: GRID_SCHEMA, build: (mesh, o) => new UniformGrid(mesh, o) },

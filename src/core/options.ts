@@ -194,3 +194,9 @@ export const PRECISION_SPEC: EnumSpec = {
   type: 'enum', values: ['float32', 'float64'], default: 'float32',
   doc: "storage of node bounds or planes: 'float32' (half the memory, rounded outwards) or 'float64'",
 };
+
+/** The `triangleTest` option of every structure: the trade of exactness against speed that the lab measures. */
+export const TRIANGLE_TEST_SPEC: EnumSpec = {
+  type: 'enum', values: ['watertight', 'fast'], default: 'watertight',
+  doc: "the ray/triangle test: 'watertight' (Woop, Benthin, Wald 2013: a ray through a shared edge never slips between two triangles) or 'fast' (Möller & Trumbore 1997: cheaper, but rays through edges can pass through a closed mesh)",
+};

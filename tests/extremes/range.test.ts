@@ -197,6 +197,7 @@ describe('options: one validator for every structure', () => {
     expect(() => accelerators.bvh(mesh, { leafsize: 4 })).toThrow(/options\.leafsize is not a bvh option\. Did you mean leafSize\?/);
     expect(() => accelerators.bvh(mesh, { resolution: 4 })).toThrow(/options\.resolution is not a bvh option \(it is an option of grid\)/);
     expect(() => accelerators.brute(mesh, { leafSize: 4 })).toThrow(/not a brute option/);
+    expect(() => accelerators.kdtree(mesh, { triangleTest: 'exact' })).toThrow(/one of 'watertight', 'fast'/);
   });
 
   it('the same concept has the same name everywhere: leafSize, maxDepth, maxBytes, precision', () => {

@@ -79,7 +79,8 @@ describe('every registered structure against brute force (seeded fast-check)', (
   for (const name of structures) {
     it(`${name}: the same nearest hit (t, triangle, u, v), occlusion and out-parameter answer, for options from its schema`, () => {
       fc.assert(fc.property(meshArb, fc.array(rayArb, { minLength: 1, maxLength: 16 }), optionsArb(acceleratorEntries[name].schema), (mesh, specs, options) => {
-        const structure = accelerators[name](mesh, options), brute = new BruteForce(mesh);
+        // The reference uses the same triangle test: 'fast' is compared with brute force's 'fast'.
+        const structure = accelerators[name](mesh, options), brute = new BruteForce(mesh, { triangleTest: options.triangleTest });
         const out: Hit = { t: -1, triangle: -1, u: -1, v: -1 };
         for (const spec of specs) {
           const ray = makeRay(mesh, spec);

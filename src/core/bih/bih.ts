@@ -11,7 +11,7 @@ import { resolveOptions } from '../options';
 import { describe } from '../errors';
 import { validateMesh, validateRay } from '../geometry/validate';
 import { emptyPreparedRay, prepareRay, slabEntry, type PreparedRay } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
+import { emptyTriangleHit, triangleTestOf, type TriangleTest } from '../geometry/triangle';
 import { triangleBounds } from '../geometry/mesh';
 import { buildBih, type BihBuildEvent, type BihBuildOptions } from './build';
 import { BIH_SCHEMA } from './schema';
@@ -29,6 +29,8 @@ export class Bih implements RayAccelerator {
   private readonly triangleHit = emptyTriangleHit();
   private readonly hit: BihHit = { item: -1, t: Infinity };
   private readonly test: BihItemTest;
+  /** The ray/triangle test (options.triangleTest). */
+  private readonly triangle: TriangleTest;
 
   constructor(mesh: TriangleMesh, options?: BihOptions | null, buildTrace?: Tracer<BihBuildEvent>) {
     validateMesh(mesh);
@@ -38,7 +40,8 @@ export class Bih implements RayAccelerator {
     this.tree = buildBih(triangleBounds(mesh), { ...resolved, axes: 3 }, buildTrace);
     this.stack = new BihStack(this.tree.maxDepth);
     const { positions, indices } = mesh, r = this.ray, scratch = this.triangleHit;
-    this.test = (tri, tMin, tMax) => (intersectTriangle(r, positions, indices, tri, tMin, tMax, scratch) ? scratch.t : Infinity);
+    const triangle = this.triangle = triangleTestOf(resolved.triangleTest);
+    this.test = (tri, tMin, tMax) => (triangle(r, positions, indices, tri, tMin, tMax, scratch) ? scratch.t : Infinity);
   }
 
   /** The nearest hit (ties at equal t: the lower triangle index); with `out`, written into it and returned. */
@@ -53,7 +56,7 @@ export class Bih implements RayAccelerator {
     // A later equal-t test may have overwritten the scratch: redo the winner for its u, v (same inputs, same result;
     // not counted in trianglesTested, since it repeats a test already counted).
     const { item, t } = this.hit;
-    intersectTriangle(this.ray, this.mesh.positions, this.mesh.indices, item, t, t, this.triangleHit);
+    this.triangle(this.ray, this.mesh.positions, this.mesh.indices, item, t, t, this.triangleHit);
     const hit = out ?? { t: 0, triangle: 0, u: 0, v: 0 };
     hit.t = t; hit.triangle = item; hit.u = this.triangleHit.u; hit.v = this.triangleHit.v;
     return hit;

@@ -5,7 +5,7 @@
  * the one in Wächter & Keller's pseudo-code); it stays, as an alias of leafSize,
  * so old links and scripts keep working.
  */
-import { MAX_BYTES_SPEC, type OptionSchema } from '../options';
+import { MAX_BYTES_SPEC, TRIANGLE_TEST_SPEC, type OptionSchema } from '../options';
 
 /** The largest leaf the options allow (a BIH leaf stores its count in a full 32-bit word; this is a sane bound). */
 export const BIH_MAX_LEAF_SIZE = 1 << 20;
@@ -24,6 +24,7 @@ export const BIH_SCHEMA = {
     doc: 'an empty-space cut is made when the empty slab beside the items is at least this fraction of the node (Infinity: never)',
   },
   maxBytes: MAX_BYTES_SPEC,
+  triangleTest: TRIANGLE_TEST_SPEC,
   maxLeafSize: {
     type: 'alias', of: 'leafSize',
     doc: "the former name of leafSize (Wächter & Keller's maxLeafSize), kept as an alias: give one of the two",

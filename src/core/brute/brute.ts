@@ -5,15 +5,22 @@
 import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
 import { validateMesh } from '../geometry/validate';
 import { prepareRay } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
+import { emptyTriangleHit, triangleTestOf, type TriangleTest } from '../geometry/triangle';
+import { TRIANGLE_TEST_SPEC, resolveOptions, type OptionSchema } from '../options';
+
+/** Brute force takes one option: which triangle test it is the reference for. */
+export const BRUTE_SCHEMA: OptionSchema = { triangleTest: TRIANGLE_TEST_SPEC };
 
 export class BruteForce implements RayAccelerator {
   private readonly mesh: TriangleMesh;
   private readonly work: QueryCounters = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
 
-  constructor(mesh: TriangleMesh) {
+  private readonly test: TriangleTest;
+
+  constructor(mesh: TriangleMesh, options?: { triangleTest?: 'watertight' | 'fast' } | Record<string, unknown> | null) {
     validateMesh(mesh);
     this.mesh = mesh;
+    this.test = triangleTestOf(resolveOptions('brute', BRUTE_SCHEMA, options).triangleTest);
   }
 
   intersect(ray: Ray, out?: Hit): Hit | null {
@@ -24,7 +31,7 @@ export class BruteForce implements RayAccelerator {
     for (let tri = 0; tri < n; tri++) {
       // Only a strictly nearer t replaces the best: ties at equal t go to the lower triangle index,
       // the rule every structure follows, so all of them can agree exactly.
-      if (intersectTriangle(r, this.mesh.positions, this.mesh.indices, tri, r.tMin, bestT, scratch) && (!found || scratch.t < bestT)) {
+      if (this.test(r, this.mesh.positions, this.mesh.indices, tri, r.tMin, bestT, scratch) && (!found || scratch.t < bestT)) {
         found = true; best = tri; bestT = scratch.t; bestU = scratch.u; bestV = scratch.v;
       }
     }
@@ -40,7 +47,7 @@ export class BruteForce implements RayAccelerator {
     const scratch = emptyTriangleHit();
     const n = this.mesh.indices.length / 3;
     for (let tri = 0; tri < n; tri++) {
-      if (intersectTriangle(r, this.mesh.positions, this.mesh.indices, tri, r.tMin, r.tMax, scratch)) {
+      if (this.test(r, this.mesh.positions, this.mesh.indices, tri, r.tMin, r.tMax, scratch)) {
         this.work.trianglesTested += tri + 1;
         return true;
       }

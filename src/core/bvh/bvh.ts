@@ -25,6 +25,7 @@
 import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
 import type { Tracer } from '../trace';
 import { validateMesh } from '../geometry/validate';
+import { triangleTestOf, type TriangleTest } from '../geometry/triangle';
 import { FLOAT32_EXPONENT_LIMIT, largestMagnitude, requireRawRange } from '../geometry/range';
 import { resolveOptions } from '../options';
 import { buildBudget, buildNodes, buildOptionsOf, meshBoxes, type BvhBuildEvent, type BvhBuildOptions } from './build';
@@ -47,6 +48,8 @@ export interface BvhMeshData {
   leafIndices: Uint32Array;
   /** Scratch for the stack traversals: depth + 2 entries is enough (one pending far child a level). */
   stack: Uint32Array;
+  /** The ray/triangle test (options.triangleTest); the watertight one when not given. */
+  triangleTest?: TriangleTest;
 }
 
 export class BVH implements RayAccelerator, BvhMeshData {
@@ -55,6 +58,7 @@ export class BVH implements RayAccelerator, BvhMeshData {
   readonly leafIndices: Uint32Array;
   readonly stack: Uint32Array;
   readonly traversal: BvhTraversal;
+  readonly triangleTest: TriangleTest;
   readonly options: Required<BvhOptions>;
   private readonly depth: number;
   private cachedSah = NaN;
@@ -66,6 +70,7 @@ export class BVH implements RayAccelerator, BvhMeshData {
     const traversal = checked.traversal as BvhTraversal;
     this.options = { ...resolved, traversal };
     this.traversal = traversal;
+    this.triangleTest = triangleTestOf(checked.triangleTest);
     // float32 boxes of a scene below 2^-90 or above 2^90 would lose their bits (or round to zero).
     if (resolved.precision === 'float32') {
       requireRawRange(largestMagnitude(mesh.positions), 'bvh', FLOAT32_EXPONENT_LIMIT, "float32 node boxes (or use precision: 'float64')");

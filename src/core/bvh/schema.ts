@@ -4,7 +4,7 @@
  * and docs/options.md are made from the same table. The 2D entry (bvh2d.ts)
  * builds with the same builders and takes the build options only.
  */
-import { MAX_BYTES_SPEC, PRECISION_SPEC, type OptionSchema } from '../options';
+import { MAX_BYTES_SPEC, PRECISION_SPEC, TRIANGLE_TEST_SPEC, type OptionSchema } from '../options';
 import { MAX_LEAF_SIZE } from './layout';
 
 /** The options of a build (every builder reads these): shared by the 3D BVH and the 2D entry. */
@@ -39,4 +39,5 @@ export const BVH_SCHEMA = {
     doc: "how a ray walks the tree: 'stack' (nearer child first, farther one kept on a stack) "
       + "or 'skip' (no stack: left to right by skip links, Smits 1998)",
   },
+  triangleTest: TRIANGLE_TEST_SPEC,
 } as const satisfies OptionSchema;

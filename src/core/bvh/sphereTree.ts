@@ -135,6 +135,7 @@ export function traverseSphereTree(
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
   const { positions, leafIndices, stack } = bvh;
+  const test = bvh.triangleTest ?? intersectTriangle;
   const { nodes, spheres: s } = tree;
   const { words: w, nodeCount, wordStride, wordOffset, triangles } = nodes;
   if (stackT.length < stack.length) stackT = new Float64Array(stack.length);
@@ -168,7 +169,7 @@ export function traverseSphereTree(
       const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
       leaves++;
       for (let i = first; i < end; i++) {
-        const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
+        const hit = test(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
         tested++;
         trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
         if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {

@@ -39,6 +39,7 @@ export function traverseSkip(
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
   const { nodes, positions, leafIndices } = bvh;
+  const test = bvh.triangleTest ?? intersectTriangle;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
   // The ray in locals for the whole walk (the box test's inputs).
   const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz, nx = r.nearX, ny = r.nearY, nz = r.nearZ;
@@ -68,7 +69,7 @@ export function traverseSkip(
     }
     const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
     for (let i = first; i < end; i++) {
-      const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
+      const hit = test(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
       tested++;
       trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
       if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {

@@ -78,6 +78,7 @@ export function traverseStack(
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
   const { nodes, positions, leafIndices, stack } = bvh;
+  const test = bvh.triangleTest ?? intersectTriangle;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
   if (stackT.length < stack.length) stackT = new Float64Array(stack.length);
   const tStack = stackT;
@@ -118,7 +119,7 @@ export function traverseStack(
       const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
       leaves++;
       for (let i = first; i < end; i++) {
-        const hit = intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
+        const hit = test(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
         tested++;
         trace?.({ step: 'leaf-test', node, triangle: triangles[i], hit, t: hit ? scratchHit.t : Infinity }); // @step leaf-test
         if (hit && (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri)) {

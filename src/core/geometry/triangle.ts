@@ -82,3 +82,67 @@ export function intersectTriangleAt(
   out.v = W / det;
   return true;
 }
+
+/**
+ * The fast test, for comparison: Möller & Trumbore 1997 ("Fast, minimum storage
+ * ray/triangle intersection"). Same arguments, same hit convention and the same
+ * two-sidedness as `intersectTriangle`, and cheaper (no shear, no axis
+ * permutation, one division), but NOT watertight: u and v of the two triangles
+ * around a shared edge are rounded independently, so a ray exactly through the
+ * edge can find u + v a hair above 1 in one and u a hair below 0 in the other,
+ * and pass through a closed mesh. The lab's `triangleTest: 'fast'` measures
+ * what that costs in holes and what it buys in speed.
+ */
+export function intersectTriangleFast(
+  r: PreparedRay,
+  positions: ArrayLike<number>,
+  indices: ArrayLike<number>,
+  tri: number,
+  tMin: number,
+  tMax: number,
+  out: TriangleHit,
+): boolean {
+  return intersectTriangleFastAt(r, positions, indices[3 * tri] * 3, indices[3 * tri + 1] * 3, indices[3 * tri + 2] * 3, tMin, tMax, out);
+}
+
+/** The fast test on the triangle whose vertices start at offsets i0, i1, i2 of `positions` (as intersectTriangleAt). */
+export function intersectTriangleFastAt(
+  r: PreparedRay,
+  positions: ArrayLike<number>,
+  i0: number, i1: number, i2: number,
+  tMin: number,
+  tMax: number,
+  out: TriangleHit,
+): boolean {
+  const p0x = positions[i0], p0y = positions[i0 + 1], p0z = positions[i0 + 2];
+  // The two edges from p0.
+  const e1x = positions[i1] - p0x, e1y = positions[i1 + 1] - p0y, e1z = positions[i1 + 2] - p0z;
+  const e2x = positions[i2] - p0x, e2y = positions[i2 + 1] - p0y, e2z = positions[i2 + 2] - p0z;
+  // p = d x e2; det = e1 . p (zero: the ray is parallel to the plane, or the triangle is degenerate).
+  const px = r.dy * e2z - r.dz * e2y, py = r.dz * e2x - r.dx * e2z, pz = r.dx * e2y - r.dy * e2x;
+  const det = e1x * px + e1y * py + e1z * pz;
+  if (det === 0) return false; // two-sided: no culling by the sign of det
+  const inv = 1 / det;
+  const sx = r.ox - p0x, sy = r.oy - p0y, sz = r.oz - p0z;
+  const u = (sx * px + sy * py + sz * pz) * inv;
+  // Written as "not inside" so that a NaN (an overflowing 1 / det) is a miss, not a hit.
+  if (!(u >= 0 && u <= 1)) return false;
+  const qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
+  const v = (r.dx * qx + r.dy * qy + r.dz * qz) * inv;
+  if (!(v >= 0 && u + v <= 1)) return false;
+  const t = (e2x * qx + e2y * qy + e2z * qz) * inv;
+  if (!(t >= tMin && t <= tMax && t < Infinity)) return false;
+  out.t = t;
+  out.u = u;
+  out.v = v;
+  return true;
+}
+
+/** A ray/triangle test: the watertight one (the default) or the fast one; both have one signature. */
+export type TriangleTest = typeof intersectTriangle;
+export type TriangleTestName = 'watertight' | 'fast';
+
+/** The test a structure's `triangleTest` option names ('watertight' when not given). */
+export function triangleTestOf(name: unknown): TriangleTest {
+  return name === 'fast' ? intersectTriangleFast : intersectTriangle;
+}

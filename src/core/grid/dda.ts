@@ -18,6 +18,9 @@
 import type { AABB, Vec3 } from '../types';
 import { slabEntry, type PreparedRay } from '../geometry/ray';
 
+/** This file, for the code panel that shows it. */
+export const gridDdaSource = 'src/core/grid/dda.ts';
+
 /** The walk's state: one object a query, reused (no allocation per cell). */
 export interface DdaState {
   /** The current cell. */

@@ -6,6 +6,7 @@ import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleM
 import type { Tracer } from '../trace';
 import { buildGrid, cellOf, gridBytes, type GridData, type GridOptions } from './build';
 import { createGridQuery, traverseGrid, type GridQuery, type GridTraversalEvent } from './traverse';
+import { triangleTestOf } from '../geometry/triangle';
 
 export class UniformGrid implements RayAccelerator {
   readonly data: GridData;
@@ -20,7 +21,7 @@ export class UniformGrid implements RayAccelerator {
     this.data = buildGrid(mesh, options);
     this.buildMs = performance.now() - started;
     this.mesh = mesh;
-    this.query = createGridQuery(this.data);
+    this.query = createGridQuery(this.data, triangleTestOf((options as { triangleTest?: unknown } | null | undefined)?.triangleTest));
   }
 
   /** The nearest hit; with `out`, written into it (no allocation a ray) and returned. */

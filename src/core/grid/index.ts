@@ -4,7 +4,7 @@ export {
   type GridData, type GridOptions,
 } from './build';
 export { GRID_SCHEMA } from './schema';
-export { ddaStart, ddaStep, ddaExit, emptyDdaState, type DdaState } from './dda';
+export { ddaStart, ddaStep, ddaExit, emptyDdaState, gridDdaSource, type DdaState } from './dda';
 export { traverseGrid, createGridQuery, GRID_TRAVERSE_STEPS, gridTraverseSource, type GridQuery, type GridTraversalEvent } from './traverse';
 export { UniformGrid } from './grid';
 export { voxelWalk, VOXEL_WALK_SCHEMA, VOXEL_WALK_DEFAULT_CAP, type VoxelWalkOptions } from './voxelWalk';

@@ -3,7 +3,7 @@
  * them with resolveOptions('grid', GRID_SCHEMA, options), and the UI's pickers
  * and docs/options.md are made from the same table.
  */
-import { MAX_BYTES_SPEC, type OptionSchema } from '../options';
+import { MAX_BYTES_SPEC, TRIANGLE_TEST_SPEC, type OptionSchema } from '../options';
 
 /** The largest resolution along one axis: cell indices stay small integers, walks stay short. */
 export const MAX_GRID_AXIS = 1 << 24;
@@ -28,4 +28,5 @@ export const GRID_SCHEMA = {
   ny: axis('y'),
   nz: axis('z'),
   maxBytes: MAX_BYTES_SPEC,
+  triangleTest: TRIANGLE_TEST_SPEC,
 } as const satisfies OptionSchema;

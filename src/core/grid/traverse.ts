@@ -19,7 +19,7 @@
 import type { Hit, QueryCounters, Ray, TriangleMesh, Vec3 } from '../types';
 import type { Tracer } from '../trace';
 import { emptyPreparedRay, prepareRay, type PreparedRay } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangle, type TriangleHit } from '../geometry/triangle';
+import { emptyTriangleHit, intersectTriangle, type TriangleHit, type TriangleTest } from '../geometry/triangle';
 import { ddaExit, ddaStart, ddaStep, emptyDdaState, type DdaState } from './dda';
 import type { GridData } from './build';
 
@@ -40,6 +40,8 @@ export type GridTraversalEvent =
 /** Scratch reused by every query of one grid: no allocation per ray or per cell. */
 export interface GridQuery {
   ray: PreparedRay;
+  /** The ray/triangle test (options.triangleTest). */
+  test: TriangleTest;
   dda: DdaState;
   hit: TriangleHit;
   /** mailbox[tri] = id of the last ray tested against triangle tri. */
@@ -53,9 +55,9 @@ export interface GridQuery {
   counters: QueryCounters;
 }
 
-export function createGridQuery(grid: GridData): GridQuery {
+export function createGridQuery(grid: GridData, test: TriangleTest = intersectTriangle): GridQuery {
   return {
-    ray: emptyPreparedRay(), dda: emptyDdaState(), hit: emptyTriangleHit(),
+    test, ray: emptyPreparedRay(), dda: emptyDdaState(), hit: emptyTriangleHit(),
     mailbox: new Uint32Array(grid.triangleCount), rayId: 0,
     counters: { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 },
   };
@@ -109,7 +111,7 @@ export function traverseGrid(
       }
       mailbox[tri] = rayId;
       work.trianglesTested++;
-      const found = intersectTriangle(r, positions, indices, tri, r.tMin, bestT, hit);
+      const found = query.test(r, positions, indices, tri, r.tMin, bestT, hit);
       trace?.({ step: 'test-triangle', cell: [s.i, s.j, s.k], triangle: tri, hit: found, t: found ? hit.t : Infinity }); // @step test-triangle
       if (found && (hit.t < bestT || bestTri < 0 || tri < bestTri)) {
         bestT = hit.t; bestTri = tri; bestU = hit.u; bestV = hit.v;

@@ -7,7 +7,7 @@
 import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
 import type { Tracer } from '../trace';
 import { emptyPreparedRay, prepareRay, slabEntry, type PreparedRay } from '../geometry/ray';
-import { intersectTriangle, type TriangleHit } from '../geometry/triangle';
+import { triangleTestOf, type TriangleHit } from '../geometry/triangle';
 import type { Box2, Segment2 } from '../scenes/scenes2d';
 import type { KdTree } from './layout';
 import { boxPrimitives2, meshPrimitives, segmentPrimitives2, type KdPrimitives } from './primitives';
@@ -37,7 +37,8 @@ export class KdTreeAccelerator implements RayAccelerator {
     this.tree = buildKdTree(prims, options, trace);
     this.scratch = new KdTraversalScratch(this.tree);
     const { positions, indices } = mesh;
-    this.test = (prim, r, tMin, tMax, out) => intersectTriangle(r, positions, indices, prim, tMin, tMax, out);
+    const triangle = triangleTestOf((options as { triangleTest?: unknown } | null | undefined)?.triangleTest);
+    this.test = (prim, r, tMin, tMax, out) => triangle(r, positions, indices, prim, tMin, tMax, out);
   }
 
   /** The nearest hit (ties at equal t: the lower triangle index); with `out`, written into it and returned. */

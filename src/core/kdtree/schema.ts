@@ -5,7 +5,7 @@
  * maxDepth by pbrt's rule, dims and radius from the scene). The UI's pickers
  * and docs/options.md are made from the same table.
  */
-import { MAX_BYTES_SPEC, PRECISION_SPEC, type OptionSchema } from '../options';
+import { MAX_BYTES_SPEC, TRIANGLE_TEST_SPEC, PRECISION_SPEC, type OptionSchema } from '../options';
 
 /** The largest cost constant accepted (costs are relative: only their ratio matters). */
 const MAX_COST = 1e6;
@@ -60,4 +60,5 @@ export const KDTREE_SCHEMA = {
     doc: "strategy 'vvh' only: the radius R of the photon queries the tree is tuned for",
   },
   maxBytes: MAX_BYTES_SPEC,
+  triangleTest: TRIANGLE_TEST_SPEC,
 } as const satisfies OptionSchema;

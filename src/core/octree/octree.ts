@@ -6,6 +6,7 @@ import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleM
 import type { Tracer } from '../trace';
 import { buildOctree, octreeStats, type OctreeData, type OctreeOptions } from './build';
 import { createOctreeQuery, traverseOctree, type OctreeQuery, type OctreeTraversalEvent } from './traverse';
+import { triangleTestOf } from '../geometry/triangle';
 
 export class Octree implements RayAccelerator {
   readonly data: OctreeData;
@@ -20,7 +21,7 @@ export class Octree implements RayAccelerator {
     this.data = buildOctree(mesh, options);
     this.buildMs = performance.now() - started;
     this.mesh = mesh;
-    this.query = createOctreeQuery(this.data);
+    this.query = createOctreeQuery(this.data, triangleTestOf((options as { triangleTest?: unknown } | null | undefined)?.triangleTest));
   }
 
   /** The nearest hit; with `out`, written into it (no allocation a ray) and returned. */

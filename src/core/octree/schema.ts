@@ -3,7 +3,7 @@
  * them with resolveOptions('octree', OCTREE_SCHEMA, options), and the UI's
  * pickers and docs/options.md are made from the same table.
  */
-import { MAX_BYTES_SPEC, type OptionSchema } from '../options';
+import { MAX_BYTES_SPEC, TRIANGLE_TEST_SPEC, type OptionSchema } from '../options';
 
 /** The deepest octree there is: 2^20 cells an axis (and the traversal's stack is maxDepth + 2 frames). */
 export const MAX_OCTREE_DEPTH = 20;
@@ -18,4 +18,5 @@ export const OCTREE_SCHEMA = {
     doc: 'a node with at most this many triangles stays a leaf; a larger one is cut into eight, unless the cut separates nothing',
   },
   maxBytes: MAX_BYTES_SPEC,
+  triangleTest: TRIANGLE_TEST_SPEC,
 } as const satisfies OptionSchema;

@@ -29,7 +29,7 @@
 import type { Hit, QueryCounters, Ray, TriangleMesh, Vec3 } from '../types';
 import type { Tracer } from '../trace';
 import { emptyPreparedRay, prepareRay, type PreparedRay } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangle, type TriangleHit } from '../geometry/triangle';
+import { emptyTriangleHit, intersectTriangle, type TriangleHit, type TriangleTest } from '../geometry/triangle';
 import { firstChild, isLeaf, leafCount, leafOffset, type OctreeData } from './build';
 
 /** End: the ray leaves the current node. */
@@ -76,6 +76,8 @@ export type OctreeTraversalEvent =
 /** Scratch for the queries of one octree: the explicit stack and the mailboxes. */
 export interface OctreeQuery {
   ray: PreparedRay;
+  /** The ray/triangle test (options.triangleTest). */
+  test: TriangleTest;
   hit: TriangleHit;
   /** Stack frames: node, the next sub-node to visit (-1: not yet entered), and the box in mirrored space. */
   node: Int32Array;
@@ -97,10 +99,10 @@ export interface OctreeQuery {
   counters: QueryCounters;
 }
 
-export function createOctreeQuery(tree: OctreeData): OctreeQuery {
+export function createOctreeQuery(tree: OctreeData, test: TriangleTest = intersectTriangle): OctreeQuery {
   const frames = tree.maxDepth + 2;
   return {
-    ray: emptyPreparedRay(), hit: emptyTriangleHit(),
+    test, ray: emptyPreparedRay(), hit: emptyTriangleHit(),
     node: new Int32Array(frames), current: new Int32Array(frames), t: new Float64Array(9 * frames),
     box: new Float64Array(4 * frames), childOf: new Int32Array(frames),
     mailbox: new Uint32Array(tree.triangleCount), rayId: 0,
@@ -182,7 +184,7 @@ export function traverseOctree(
           }
           mailbox[tri] = rayId;
           work.trianglesTested++;
-          const found = intersectTriangle(r, positions, indices, tri, r.tMin, bestT, hit);
+          const found = query.test(r, positions, indices, tri, r.tMin, bestT, hit);
           trace?.({ step: 'test-triangle', node, triangle: tri, hit: found, t: found ? hit.t : Infinity }); // @step test-triangle
           if (found && (hit.t < bestT || bestTri < 0 || tri < bestTri)) {
             bestT = hit.t; bestTri = tri; bestU = hit.u; bestV = hit.v;

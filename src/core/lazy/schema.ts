@@ -1,0 +1,38 @@
+/**
+ * The options of the on-demand BVH (onDemandBvh.ts), declared once as every
+ * structure's are (see ../options.ts): the constructor checks them with
+ * resolveOptions('bvh-lazy', LAZY_BVH_SCHEMA, options), and the lab's pickers
+ * are made from the same table.
+ */
+import { MAX_BYTES_SPEC, type EnumSpec, type OptionSchema } from '../options';
+
+/**
+ * The ray/triangle test a structure runs in its leaves. Every structure is to
+ * take this option under this name; until it does, the on-demand BVH is the
+ * lab's structure where the trade can be measured.
+ */
+export const TRIANGLE_TEST_SPEC: EnumSpec = {
+  type: 'enum', values: ['watertight', 'fast'], default: 'watertight',
+  doc: "the ray/triangle test in the leaves: 'watertight' (Woop, Benthin, Wald 2013: a ray through a shared edge "
+    + "of a closed mesh always hits) or 'fast' (Möller-Trumbore 1997: cheaper, but rays through edges can leak)",
+};
+
+/** The largest leaf: the traversal tests a leaf's triangles one by one, so leaves stay small. */
+export const LAZY_MAX_LEAF_SIZE = 64;
+
+export const LAZY_BVH_SCHEMA = {
+  leafSize: {
+    type: 'integer', min: 1, max: LAZY_MAX_LEAF_SIZE, default: 4,
+    doc: 'a node of at most this many triangles becomes a leaf when a ray first enters it',
+  },
+  bins: {
+    type: 'integer', min: 2, max: 256, default: 16,
+    doc: "bins an axis for the surface area heuristic that splits a node (as the BVH's builder 'binned')",
+  },
+  eager: {
+    type: 'boolean', default: false,
+    doc: 'build every node at once (the full tree, to compare with): the same splits, made before the first ray',
+  },
+  triangleTest: TRIANGLE_TEST_SPEC,
+  maxBytes: MAX_BYTES_SPEC,
+} as const satisfies OptionSchema;
