@@ -297,7 +297,7 @@ describe('BIH options: one schema, one validator; leafSize is the name, maxLeafS
     expect(accelerators.bih(mesh, { maxLeafSize: 8 }).stats()).toEqual(eight.stats());
     expect(() => new Bih(mesh, { leafSize: 8, maxLeafSize: 8 })).toThrow(/options.maxLeafSize and options.leafSize of the bih are the same option: give one/);
     expect(BIH_SCHEMA.maxLeafSize).toMatchObject({ type: 'alias', of: 'leafSize' });
-    expect(Object.keys(BIH_SCHEMA).sort()).toEqual(['emptySpaceRatio', 'leafSize', 'maxBytes', 'maxDepth', 'maxLeafSize']);
+    expect(Object.keys(BIH_SCHEMA).sort()).toEqual(['emptySpaceRatio', 'leafSize', 'maxBytes', 'maxDepth', 'maxLeafSize', 'triangleTest']);
     expect(BIH_SCHEMA.maxBytes.default).toBe(256 * 2 ** 20);
   });
 

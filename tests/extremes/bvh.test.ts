@@ -417,7 +417,7 @@ describe('options are declared once, as BVH_SCHEMA, and checked against it', () 
   it('the schema lists every option, with the defaults the BVH uses', () => {
     const bvh = new BVH(good);
     expect(Object.keys(BVH_SCHEMA).sort()).toEqual(Object.keys(bvh.options).sort());
-    expect(Object.keys(BVH_SCHEMA).sort()).toEqual(['binAxes', 'bins', 'builder', 'leafSize', 'maxBytes', 'precision', 'traversal']);
+    expect(Object.keys(BVH_SCHEMA).sort()).toEqual(['binAxes', 'bins', 'builder', 'leafSize', 'maxBytes', 'precision', 'traversal', 'triangleTest']);
     for (const [name, spec] of Object.entries(BVH_SCHEMA)) {
       expect(bvh.options[name as keyof typeof bvh.options], name).toBe(spec.default);
       expect(spec.doc.length, name).toBeGreaterThan(20);

@@ -178,8 +178,8 @@ describe('grid: a right answer or a clear error, in bounded time and memory (iss
 
   it('options are a schema: unknown keys refused by name, null is the defaults, a non-object is a TypeError', () => {
     const mesh = randomSoup(100, 1);
-    expect(Object.keys(GRID_SCHEMA).sort()).toEqual(['lambda', 'maxBytes', 'nx', 'ny', 'nz', 'resolution']);
-    expect(resolveOptions('grid', GRID_SCHEMA, null)).toEqual({ lambda: 4, resolution: undefined, nx: undefined, ny: undefined, nz: undefined, maxBytes: 256 * 1024 * 1024 });
+    expect(Object.keys(GRID_SCHEMA).sort()).toEqual(['lambda', 'maxBytes', 'nx', 'ny', 'nz', 'resolution', 'triangleTest']);
+    expect(resolveOptions('grid', GRID_SCHEMA, null)).toEqual({ lambda: 4, resolution: undefined, nx: undefined, ny: undefined, nz: undefined, maxBytes: 256 * 1024 * 1024, triangleTest: 'watertight' });
     const plain = new UniformGrid(mesh);
     expect(new UniformGrid(mesh, null).stats()).toEqual(plain.stats());
     expect(() => new UniformGrid(mesh, { lamda: 2 })).toThrow(/options\.lamda is not a grid option\. Did you mean lambda\?/);

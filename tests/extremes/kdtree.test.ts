@@ -351,7 +351,7 @@ describe('kd-tree options: one schema, one validator', () => {
 
   it('KDTREE_SCHEMA declares every option with its default; null means all defaults', () => {
     expect(Object.keys(KDTREE_SCHEMA).sort()).toEqual(['bins', 'costModel', 'dims', 'emptyBonus', 'emptyCost', 'intersectionCost', 'leafSize',
-      'maxBytes', 'maxDepth', 'precision', 'radius', 'strategy', 'traversalCost'].sort());
+      'maxBytes', 'maxDepth', 'precision', 'radius', 'strategy', 'traversalCost', 'triangleTest'].sort());
     expect(KDTREE_SCHEMA.strategy.values).toEqual(KD_STRATEGIES);
     expect(KDTREE_SCHEMA.maxBytes.default).toBe(256 * 2 ** 20);
     const fromNull = new KdTreeAccelerator(good, null).stats(), fromNothing = new KdTreeAccelerator(good).stats();

@@ -223,8 +223,8 @@ describe('octree: a right answer or a clear error, in bounded time and memory (i
 
   it('options are a schema: unknown keys refused by name, null is the defaults, a non-object is a TypeError', () => {
     const mesh = randomSoup(100, 1);
-    expect(Object.keys(OCTREE_SCHEMA).sort()).toEqual(['leafSize', 'maxBytes', 'maxDepth']);
-    expect(resolveOptions('octree', OCTREE_SCHEMA, null)).toEqual({ maxDepth: 10, leafSize: 8, maxBytes: 256 * 1024 * 1024 });
+    expect(Object.keys(OCTREE_SCHEMA).sort()).toEqual(['leafSize', 'maxBytes', 'maxDepth', 'triangleTest']);
+    expect(resolveOptions('octree', OCTREE_SCHEMA, null)).toEqual({ maxDepth: 10, leafSize: 8, maxBytes: 256 * 1024 * 1024, triangleTest: 'watertight' });
     expect(new Octree(mesh, null).stats()).toEqual(new Octree(mesh).stats());
     expect(() => new Octree(mesh, { leafsize: 2 })).toThrow(/options\.leafsize is not a octree option\. Did you mean leafSize\?/);
     expect(() => new Octree(mesh, { lambda: 2 })).toThrow(TypeError);

@@ -25,7 +25,7 @@
 import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
 import type { Tracer } from '../trace';
 import { validateMesh } from '../geometry/validate';
-import { triangleTestOf, type TriangleTest } from '../geometry/triangle';
+import { triangleTestOf, type TriangleTest, type TriangleTestName } from '../geometry/triangle';
 import { FLOAT32_EXPONENT_LIMIT, largestMagnitude, requireRawRange } from '../geometry/range';
 import { resolveOptions } from '../options';
 import { buildBudget, buildNodes, buildOptionsOf, meshBoxes, type BvhBuildEvent, type BvhBuildOptions } from './build';
@@ -38,6 +38,7 @@ export type BvhTraversal = 'stack' | 'skip';
 
 export interface BvhOptions extends BvhBuildOptions {
   traversal?: BvhTraversal;
+  triangleTest?: TriangleTestName;
 }
 
 /** What a traversal needs: the nodes, the vertices, and the leaf-ordered vertex indices. */
@@ -68,7 +69,7 @@ export class BVH implements RayAccelerator, BvhMeshData {
     const checked = resolveOptions('bvh', BVH_SCHEMA, options);
     const resolved = buildOptionsOf(checked);
     const traversal = checked.traversal as BvhTraversal;
-    this.options = { ...resolved, traversal };
+    this.options = { ...resolved, traversal, triangleTest: checked.triangleTest as TriangleTestName };
     this.traversal = traversal;
     this.triangleTest = triangleTestOf(checked.triangleTest);
     // float32 boxes of a scene below 2^-90 or above 2^90 would lose their bits (or round to zero).
