@@ -11,6 +11,7 @@ import { parseHash } from './router';
 import { homePage } from './pages/home';
 import { STRUCTURES } from './pages/structures';
 import { deckIndexPage, deckPage } from './lessons/deck';
+import { labPage } from './pages/lab';
 import type { Page } from './pages/page';
 
 const app = document.getElementById('app')!;
@@ -45,6 +46,7 @@ function route(): void {
 function pageFor(segments: string[], params: URLSearchParams): Page {
   const [first, ...rest] = segments;
   if (first === undefined) return homePage();
+  if (first === 'lab') return labPage(params, notice);
   if (first === 'lessons') {
     if (rest.length === 0) return deckIndexPage();
     return deckPage(rest[0], rest[1] ?? '00-applications', rest[2], notice);
@@ -63,6 +65,7 @@ function renderNav(active: string): void {
   const nav = document.getElementById('nav')!;
   nav.replaceChildren(
     ...STRUCTURES.filter((s) => s.page).map((s) => el('a', { href: `#/${s.id}`, class: s.id === active ? 'active' : '' }, s.title[lang()])),
+    el('a', { href: '#/lab', class: active === 'lab' ? 'active' : '', 'data-testid': 'nav-lab' }, t('Lab', 'Лаборатория')),
     el('a', { href: '#/lessons', class: active === 'lessons' ? 'active' : '' }, t('Lessons', 'Лекция')));
   const switcher = document.getElementById('lang-switch')!;
   switcher.replaceChildren(...(['en', 'ru'] as const).map((code) => {

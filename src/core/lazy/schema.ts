@@ -4,18 +4,10 @@
  * resolveOptions('bvh-lazy', LAZY_BVH_SCHEMA, options), and the lab's pickers
  * are made from the same table.
  */
-import { MAX_BYTES_SPEC, type EnumSpec, type OptionSchema } from '../options';
+import { MAX_BYTES_SPEC, TRIANGLE_TEST_SPEC, type OptionSchema } from '../options';
 
-/**
- * The ray/triangle test a structure runs in its leaves. Every structure is to
- * take this option under this name; until it does, the on-demand BVH is the
- * lab's structure where the trade can be measured.
- */
-export const TRIANGLE_TEST_SPEC: EnumSpec = {
-  type: 'enum', values: ['watertight', 'fast'], default: 'watertight',
-  doc: "the ray/triangle test in the leaves: 'watertight' (Woop, Benthin, Wald 2013: a ray through a shared edge "
-    + "of a closed mesh always hits) or 'fast' (Möller-Trumbore 1997: cheaper, but rays through edges can leak)",
-};
+/** The triangleTest option as every structure declares it (options.ts): re-exported for the lab. */
+export { TRIANGLE_TEST_SPEC };
 
 /** The largest leaf: the traversal tests a leaf's triangles one by one, so leaves stay small. */
 export const LAZY_MAX_LEAF_SIZE = 64;

@@ -1,0 +1,92 @@
+/**
+ * The lab's pictures, traced a tile (a band of rows) at a time so that frames
+ * spread over workers: for each pixel of the tile, the configuration's first
+ * hit, shaded; the work its ray cost (nodes visited, triangles tested, from
+ * the counters: the heatmaps); and how its answer differs from the exact
+ * reference (the error map). Plain typed arrays out, to post to the page.
+ */
+import type { Hit, RayAccelerator, TriangleMesh, Vec3 } from '../types';
+import { batchRay, cameraRays, emptyRay, SHADOW_T_MIN, type Camera } from './rays';
+import type { ExactReference } from './reference';
+
+/** Error map classes, one a pixel. */
+export const PIXEL_SAME = 0, PIXEL_MISSED = 1, PIXEL_EXTRA = 2, PIXEL_WRONG = 3, PIXEL_T = 4, PIXEL_SHADOW = 5;
+/** A first hit whose t is off the exact one by more than this (relative) is marked PIXEL_T. */
+export const PIXEL_T_TOLERANCE = 1e-9;
+
+export interface TileRequest {
+  camera: Camera;
+  width: number;
+  height: number;
+  y0: number;
+  y1: number;
+  light: Vec3;
+}
+
+export interface Tile {
+  y0: number;
+  y1: number;
+  width: number;
+  /** RGBA, 4 bytes a pixel. */
+  shade: Uint8ClampedArray;
+  nodes: Uint32Array;
+  triangles: Uint32Array;
+  errors: Uint8Array;
+}
+
+const BACKGROUND = [28, 32, 40];
+
+/** Traces rows y0 .. y1 - 1 with `acc`, compared pixel by pixel with `reference`. */
+export function traceTile(acc: RayAccelerator, reference: ExactReference, mesh: TriangleMesh, req: TileRequest): Tile {
+  const batch = cameraRays(req.camera, req.width, req.height, req.y0, req.y1);
+  const n = batch.count;
+  const shade = new Uint8ClampedArray(4 * n), nodes = new Uint32Array(n), triangles = new Uint32Array(n), errors = new Uint8Array(n);
+  const ray = emptyRay(), shadowRay = emptyRay();
+  const hit: Hit = { t: 0, triangle: 0, u: 0, v: 0 };
+  const p = mesh.positions, ix = mesh.indices;
+  for (let i = 0; i < n; i++) {
+    batchRay(batch, i, ray);
+    const before = acc.counters();
+    const found = acc.intersect(ray, hit) !== null;
+    const after = acc.counters();
+    nodes[i] = after.nodesVisited - before.nodesVisited;
+    triangles[i] = after.trianglesTested - before.trianglesTested;
+    const exact = reference.nearest(ray);
+    let error = PIXEL_SAME;
+    if (exact && !found) error = PIXEL_MISSED;
+    else if (!exact && found) error = PIXEL_EXTRA;
+    else if (exact && found) {
+      if (hit.triangle !== exact.triangle && !(exact.ties?.includes(hit.triangle) ?? false)) error = PIXEL_WRONG;
+      else if (Math.abs(hit.t - exact.t) > Math.abs(exact.t) * PIXEL_T_TOLERANCE) error = PIXEL_T;
+    }
+    let r = BACKGROUND[0], g = BACKGROUND[1], b = BACKGROUND[2];
+    if (found) {
+      // Lambert with the face normal (two-sided), a shadow ray to the light, and a little ambient.
+      const a = 3 * ix[3 * hit.triangle], bb = 3 * ix[3 * hit.triangle + 1], c = 3 * ix[3 * hit.triangle + 2];
+      const e1 = [p[bb] - p[a], p[bb + 1] - p[a + 1], p[bb + 2] - p[a + 2]];
+      const e2 = [p[c] - p[a], p[c + 1] - p[a + 1], p[c + 2] - p[a + 2]];
+      const nx = e1[1] * e2[2] - e1[2] * e2[1], ny = e1[2] * e2[0] - e1[0] * e2[2], nz = e1[0] * e2[1] - e1[1] * e2[0];
+      const point = [0, 1, 2].map((k) => ray.origin[k] + hit.t * ray.direction[k]);
+      const l = [req.light[0] - point[0], req.light[1] - point[1], req.light[2] - point[2]];
+      const nl = Math.hypot(nx, ny, nz) * Math.hypot(l[0], l[1], l[2]);
+      const lambert = nl > 0 ? Math.abs(nx * l[0] + ny * l[1] + nz * l[2]) / nl : 0;
+      shadowRay.origin[0] = point[0]; shadowRay.origin[1] = point[1]; shadowRay.origin[2] = point[2];
+      shadowRay.direction[0] = l[0]; shadowRay.direction[1] = l[1]; shadowRay.direction[2] = l[2];
+      shadowRay.tMin = SHADOW_T_MIN; shadowRay.tMax = 1 - SHADOW_T_MIN;
+      let lit = lambert;
+      if (lit > 0 && Number.isFinite(l[0] + l[1] + l[2]) && (l[0] !== 0 || l[1] !== 0 || l[2] !== 0)) {
+        const blocked = acc.occluded(shadowRay);
+        if (blocked) lit = 0;
+        if (error === PIXEL_SAME && exact && blocked !== reference.occluded(shadowRay)) error = PIXEL_SHADOW;
+      }
+      // The view direction's cosine keeps unlit faces readable.
+      const dl = Math.hypot(ray.direction[0], ray.direction[1], ray.direction[2]) * Math.hypot(nx, ny, nz);
+      const facing = dl > 0 ? Math.abs(nx * ray.direction[0] + ny * ray.direction[1] + nz * ray.direction[2]) / dl : 0;
+      const k = 0.18 + 0.22 * facing + 0.6 * lit;
+      r = 210 * k; g = 200 * k; b = 185 * k;
+    }
+    shade[4 * i] = r; shade[4 * i + 1] = g; shade[4 * i + 2] = b; shade[4 * i + 3] = 255;
+    errors[i] = error;
+  }
+  return { y0: req.y0, y1: req.y1, width: req.width, shade, nodes, triangles, errors };
+}

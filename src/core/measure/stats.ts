@@ -1,0 +1,53 @@
+/**
+ * Repeated runs and what is said about them: the median (one slow run, a
+ * garbage collection or another tab, does not move it) and the spread (the
+ * fastest and the slowest run), so a reader sees how far to trust a number.
+ */
+
+export interface Timing {
+  /** Milliseconds: the median run, the fastest and the slowest. */
+  median: number;
+  min: number;
+  max: number;
+  runs: number;
+}
+
+export function median(values: ArrayLike<number>): number {
+  const n = values.length;
+  if (n === 0) return NaN;
+  const sorted = Float64Array.from(values).sort();
+  return n % 2 === 1 ? sorted[(n - 1) / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
+}
+
+export function timingOf(ms: number[]): Timing {
+  return { median: median(ms), min: Math.min(...ms), max: Math.max(...ms), runs: ms.length };
+}
+
+/** The spread as a fraction of the median: (slowest - fastest) / median. */
+export function spread(t: Timing): number {
+  return t.median > 0 ? (t.max - t.min) / t.median : 0;
+}
+
+/**
+ * Runs `fn` `warmup` times untimed (the JIT compiles it), then at least
+ * `runs` times and until `minMs` have passed (at most `maxRuns`), each run
+ * timed alone. `fn` returns a value that is kept, so the work cannot be dropped.
+ */
+export function timeRuns(fn: () => unknown, { warmup = 1, runs = 3, minMs = 0, maxRuns = 50 } = {}): Timing {
+  for (let i = 0; i < warmup; i++) sink(fn());
+  const ms: number[] = [];
+  const start = performance.now();
+  while (ms.length < maxRuns && (ms.length < runs || performance.now() - start < minMs)) {
+    const t0 = performance.now();
+    sink(fn());
+    ms.push(performance.now() - t0);
+  }
+  return timingOf(ms);
+}
+
+/** Keeps results alive (the optimiser cannot prove them unused). */
+export const kept = { value: 0 };
+function sink(x: unknown): void {
+  if (typeof x === 'number') kept.value += x;
+  else if (x) kept.value++;
+}

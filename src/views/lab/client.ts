@@ -1,0 +1,127 @@
+/**
+ * The page's side of the lab's workers: one request, one promise. A request
+ * carries a job number and resolves with the worker's final answer for it
+ * (rejects on its error); progress messages go to a callback. terminate()
+ * stops the worker at once: that is how Cancel works (a measurement cannot
+ * be interrupted half way otherwise), and the next request starts a fresh one.
+ */
+import type { FromWorker, SceneSource, ToWorker } from './protocol';
+import type { Tile } from '../../core/measure/frame';
+import type { LabConfig } from '../../core/measure/configs';
+import type { Camera } from '../../core/measure/rays';
+import type { Vec3 } from '../../core/types';
+
+type Request = ToWorker extends infer T ? (T extends { job: number } ? Omit<T, 'job'> : never) : never;
+
+let jobs = 0;
+
+export class LabWorker {
+  private worker: Worker | null = null;
+  private pending = new Map<number, { resolve: (m: FromWorker) => void; reject: (e: Error) => void; progress?: (fraction: number, phase: string) => void }>();
+  /** The scene the worker holds (by key), so it is sent once. */
+  sceneKey: string | null = null;
+
+  private start(): Worker {
+    if (this.worker) return this.worker;
+    const worker = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+    worker.onmessage = (event: MessageEvent<FromWorker>) => {
+      const m = event.data;
+      const waiting = this.pending.get(m.job);
+      if (!waiting) return;
+      if (m.type === 'progress') { waiting.progress?.(m.fraction, m.phase); return; }
+      this.pending.delete(m.job);
+      if (m.type === 'error') waiting.reject(new Error(m.message));
+      else waiting.resolve(m);
+    };
+    worker.onerror = (event) => {
+      event.preventDefault();
+      const error = new Error(event.message || 'a lab worker failed');
+      for (const w of this.pending.values()) w.reject(error);
+      this.pending.clear();
+      this.terminate();
+    };
+    this.worker = worker;
+    return worker;
+  }
+
+  request(message: Request, progress?: (fraction: number, phase: string) => void, transfer: Transferable[] = []): Promise<FromWorker> {
+    const worker = this.start();
+    const job = ++jobs;
+    return new Promise((resolve, reject) => {
+      this.pending.set(job, { resolve, reject, progress });
+      worker.postMessage({ ...message, job } as ToWorker, transfer);
+    });
+  }
+
+  /** Makes sure the worker holds this scene (sends it once per worker). */
+  async useScene(key: string, source: SceneSource): Promise<void> {
+    if (this.sceneKey === key && this.worker) return;
+    this.sceneKey = null;
+    await this.request({ type: 'scene', key, source });
+    this.sceneKey = key;
+  }
+
+  get busy(): boolean {
+    return this.pending.size > 0;
+  }
+
+  /** Stops the worker now; what it was doing is rejected as cancelled. */
+  terminate(): void {
+    this.worker?.terminate();
+    this.worker = null;
+    this.sceneKey = null;
+    const cancelled = new Error('cancelled');
+    for (const w of this.pending.values()) w.reject(cancelled);
+    this.pending.clear();
+  }
+}
+
+export interface FrameRequest {
+  config: LabConfig;
+  camera: Camera;
+  width: number;
+  height: number;
+  light: Vec3;
+}
+
+/**
+ * Frames traced in tiles across a pool of workers, one a core: each worker
+ * takes the next band of rows as soon as it is free, so a slow tile does not
+ * hold the others up. Tiles arrive in any order; onTile places them.
+ */
+export class FramePool {
+  readonly workers: LabWorker[];
+  private generation = 0;
+
+  constructor(size = Math.max(1, Math.min(8, (typeof navigator !== 'undefined' && navigator.hardwareConcurrency) || 2))) {
+    this.workers = Array.from({ length: size }, () => new LabWorker());
+  }
+
+  async trace(key: string, source: SceneSource, req: FrameRequest, onTile: (tile: Tile, done: number, total: number) => void, rowsPerTile = 8): Promise<boolean> {
+    const generation = ++this.generation;
+    const bands: [number, number][] = [];
+    for (let y = 0; y < req.height; y += rowsPerTile) bands.push([y, Math.min(req.height, y + rowsPerTile)]);
+    let next = 0, done = 0;
+    const run = async (w: LabWorker) => {
+      await w.useScene(key, source);
+      while (next < bands.length && generation === this.generation) {
+        const [y0, y1] = bands[next++];
+        const m = await w.request({ type: 'tile', ...req, y0, y1 });
+        if (generation !== this.generation) return;
+        if (m.type === 'tile') onTile(m.tile, ++done, bands.length);
+      }
+    };
+    await Promise.all(this.workers.map(run));
+    return generation === this.generation;
+  }
+
+  /** Forgets the frame in progress (its remaining tiles are not sent; those under way are dropped). */
+  cancel(): void {
+    this.generation++;
+  }
+
+  dispose(): void {
+    this.cancel();
+    for (const w of this.workers) w.terminate();
+  }
+}

@@ -1,0 +1,52 @@
+/**
+ * The messages between the lab page and its workers (worker.ts): plain
+ * objects and typed arrays, nothing else, so structured cloning carries them
+ * and a test can read them. Every request names a job; every answer repeats
+ * it, so answers to a cancelled job are recognised and dropped.
+ */
+import type { AABB, TriangleMesh, Vec3 } from '../../core/types';
+import type { Camera } from '../../core/measure/rays';
+import type { LabRow, MeasureSettings } from '../../core/measure/measure';
+import type { LabConfig } from '../../core/measure/configs';
+import type { Tile } from '../../core/measure/frame';
+import type { LoadLimits, MeshFormat } from './loaders';
+
+/** A scene: a bundled one by id (the worker makes it), or the user's mesh itself. */
+export type SceneSource = { kind: 'bundled'; id: string } | { kind: 'mesh'; name: string; mesh: TriangleMesh };
+
+/** What the page learns of a prepared scene (the rays and the reference's answers stay in the worker). */
+export interface SceneInfo {
+  name: string;
+  triangles: number;
+  sceneBytes: number;
+  bounds: AABB;
+  closed: boolean;
+  camera: Camera;
+  light: Vec3;
+  width: number;
+  height: number;
+  hitFraction: number;
+  primaryRays: number;
+  shadowRays: number;
+  randomRays: number;
+  edgeRays: number;
+  referenceMs: number;
+  exactTests: number;
+  filteredTests: number;
+}
+
+export type ToWorker =
+  | { type: 'scene'; job: number; key: string; source: SceneSource }
+  | { type: 'prepare'; job: number; camera: Camera | null; width: number; height: number }
+  | { type: 'measure'; job: number; config: LabConfig; settings: MeasureSettings }
+  | { type: 'tile'; job: number; config: LabConfig; camera: Camera; width: number; height: number; y0: number; y1: number; light: Vec3 }
+  | { type: 'load'; job: number; file: Blob; name: string; limits?: LoadLimits };
+
+export type FromWorker =
+  | { type: 'scene-ready'; job: number; key: string; triangles: number; bounds: AABB }
+  | { type: 'prepared'; job: number; info: SceneInfo }
+  | { type: 'progress'; job: number; fraction: number; phase: string }
+  | { type: 'row'; job: number; row: LabRow }
+  | { type: 'tile'; job: number; tile: Tile }
+  | { type: 'loaded'; job: number; name: string; format: MeshFormat; mesh: TriangleMesh; triangles: number; vertices: number; notes: string[] }
+  | { type: 'error'; job: number; message: string };
