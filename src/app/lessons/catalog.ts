@@ -16,7 +16,7 @@ export const LECTURE_SECTIONS: { id: string; en: string; ru: string }[] = [
   { id: '06-grid', en: 'Regular grid', ru: 'Регулярная сетка' },
   { id: '07-octree', en: 'Octree and the hierarchical Z-buffer', ru: 'Октодерево и иерархический Z-буфер' },
   { id: '08-zorder', en: 'Z-ordering (UB-tree)', ru: 'Z-упорядочивание (UB-дерево)' },
-  { id: '09-layout', en: 'Trees laid out for the cache', ru: 'Деревья, уложенные для кэша' },
+  { id: '09-layouts', en: 'Trees laid out for the cache', ru: 'Деревья, уложенные для кэша' },
 ];
 
 const lessons = new Map<string, Lesson>();

@@ -6,6 +6,7 @@ export const kdtreePage = structurePage({
   id: 'kdtree',
   title: { en: 'kd-tree', ru: 'kd-дерево' },
   lesson: '03-kdtree',
+  related: [{ page: 'layouts', en: 'In memory: layouts and the cache →', ru: 'В памяти: раскладки и кэш →' }],
   parts: [
     { id: 'traversal', widget: 'kd-traversal', en: 'Traversal and the stack', ru: 'Обход и стек' },
     { id: 'build', widget: 'kd-build', en: 'Building (SAH)', ru: 'Построение (SAH)' },

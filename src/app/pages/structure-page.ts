@@ -27,6 +27,8 @@ export interface StructurePageConfig {
   /** The lesson file of this section, e.g. '08-zorder'. */
   lesson: string;
   parts: PagePart[];
+  /** Links to related pages shown beside the lesson link, e.g. the layouts page from the kd-tree and the BVH. */
+  related?: { page: string; en: string; ru: string }[];
 }
 
 export function structurePage(config: StructurePageConfig): (params: URLSearchParams, notes: (text: string) => void) => Page {
@@ -81,6 +83,7 @@ function mountStructurePage(config: StructurePageConfig, params: URLSearchParams
     el('div', { class: 'page-head' },
       el('h1', {}, t(config.title.en, config.title.ru)),
       toggle,
+      ...(config.related ?? []).map((r) => el('a', { class: 'lesson-link', href: formatHash([r.page]), 'data-testid': `related-${r.page}` }, t(r.en, r.ru))),
       el('a', { class: 'lesson-link', href: formatHash(['lessons', t('en', 'ru'), config.lesson, '1']) }, t('Lesson →', 'Урок →'))),
     tabs,
     el('h2', { class: 'part-title' }, t(definition.title.en, definition.title.ru)),

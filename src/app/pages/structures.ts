@@ -10,6 +10,7 @@ import { bihPage } from './bih';
 import { gridPage } from './grid';
 import { octreePage } from './octree';
 import { bvhPage } from './bvh';
+import { layoutsPage } from './layouts';
 
 export interface StructureEntry {
   id: string;
@@ -63,8 +64,9 @@ export const STRUCTURES: StructureEntry[] = [
     page: zorderPage,
   },
   {
-    id: 'layout', section: '09-layout',
+    id: 'layouts', section: '09-layouts',
     title: { en: 'Cache-friendly layouts', ru: 'Раскладка для кэша' },
-    blurb: { en: 'Offsets instead of pointers, right = left + 1, breadth-first order.', ru: 'Смещения вместо указателей, right = left + 1, порядок в ширину.' },
+    blurb: { en: 'Offsets instead of pointers, right = left + 1, breadth-first order: the cache lines a walk reads, and its misses.', ru: 'Смещения вместо указателей, right = left + 1, порядок в ширину: какие строки кэша читает обход и где он промахивается.' },
+    page: layoutsPage,
   },
 ];

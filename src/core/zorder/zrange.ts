@@ -7,6 +7,11 @@
  * inside the rectangle, and the scan jumps there by binary search instead of
  * reading every code in between.
  *
+ * LITMAX is its mirror: the largest code less than the point that lies inside.
+ * With both, a search can also divide and conquer (zRangeSearchSplit): probe
+ * the middle code of the candidates; if it is outside, everything inside lies
+ * at or below LITMAX or at or above BIGMIN, so each half searches only its part.
+ *
  * Z-regions are intervals [lo, hi] of the curve, so two of them intersect
  * exactly when lo1 <= hi2 and lo2 <= hi1: that is why they are as easy to
  * intersect as intervals on a line.
@@ -116,6 +121,73 @@ export function bigmin(z: number, zMin: number, zMax: number): number {
 }
 
 /**
+ * LITMAX (Tropf & Herzog 1981): the largest Z-code less than `z` whose point
+ * lies in the box with corner codes zMin <= zMax. Requires zMin < z <= zMax
+ * and z outside the box. BIGMIN's mirror: the same walk down the bits, with
+ * the roles of the box's two corners exchanged.
+ */
+export function litmax(z: number, zMin: number, zMax: number): number {
+  let result = 0;
+  let min = zMin, max = zMax;
+  for (let bit = 31; bit >= 0; bit--) {
+    const mask = 2 ** bit;
+    const zb = Math.floor(z / mask) % 2, minb = Math.floor(min / mask) % 2, maxb = Math.floor(max / mask) % 2;
+    if (zb === 1 && minb === 0 && maxb === 1) {
+      // The box straddles this bit and z is in the upper half: the lower half's largest code, max
+      // "loaded" with 0111..., is a candidate; the search continues in the upper half (min loaded with 1000...).
+      result = load(max, bit, 0);
+      min = load(min, bit, 1);
+    } else if (zb === 1 && maxb === 0) {
+      // The whole box lies below z: its largest code is the answer.
+      return max;
+    } else if (zb === 0 && minb === 1) {
+      // The whole box lies above z: the best candidate found so far is the answer.
+      return result;
+    } else if (zb === 0 && minb === 0 && maxb === 1) {
+      max = load(max, bit, 0);
+    }
+    // (0,0,0) and (1,1,1): z and the box agree on this bit; go on.
+  }
+  return result;
+}
+
+/**
+ * The same answer as zRangeSearch, found by divide and conquer with both
+ * BIGMIN and LITMAX: take the middle of the candidate codes; if it is inside,
+ * report it and search both halves; if not, the lower half searches up to
+ * LITMAX and the upper half from BIGMIN, and each half first cuts its index
+ * range to its codes by binary search. Indices into the sorted codes, in Z order.
+ */
+export function zRangeSearchSplit(sorted: ZSortedPoints, x0: number, y0: number, x1: number, y1: number): number[] {
+  requireInteger('x0', x0, 0, 0xffff);
+  requireInteger('y0', y0, 0, 0xffff);
+  requireInteger('x1', x1, x0, 0xffff);
+  requireInteger('y1', y1, y0, 0xffff);
+  const zMin = mortonEncode2(x0, y0), zMax = mortonEncode2(x1, y1);
+  const { codes } = sorted;
+  const found: number[] = [];
+  // Codes in [zLo, zHi] among indices [lo, hi); the recursion halves the index range, so its depth is log2(n).
+  const search = (lo: number, hi: number, zLo: number, zHi: number): void => {
+    lo = lowerBound(codes, zLo, lo, hi);
+    hi = lowerBound(codes, zHi + 1, lo, hi);
+    if (lo >= hi) return;
+    const mid = (lo + hi) >>> 1, z = codes[mid];
+    const [x, y] = mortonDecode2(z);
+    if (x >= x0 && x <= x1 && y >= y0 && y <= y1) {
+      search(lo, mid, zLo, z);
+      found.push(mid);
+      search(mid + 1, hi, z, zHi);
+    } else {
+      // zMin and zMax are corners, so an outside z lies strictly between them: both functions apply.
+      search(lo, mid, zLo, litmax(z, zMin, zMax));
+      search(mid + 1, hi, bigmin(z, zMin, zMax), zHi);
+    }
+  };
+  search(0, codes.length, zMin, zMax);
+  return found;
+}
+
+/**
  * Sets bit `bit` of `code` to `value` and every lower bit of the same dimension
  * (bit - 2, bit - 4, …) to the opposite: "1000…" for value 1, "0111…" for value 0.
  */
@@ -126,8 +198,8 @@ function load(code: number, bit: number, value: 0 | 1): number {
   return value === 1 ? (cleared + 2 ** bit) >>> 0 : (cleared | lower) >>> 0;
 }
 
-function lowerBound(codes: Uint32Array, value: number): number {
-  let lo = 0, hi = codes.length;
+/** The first index in [lo, hi) whose code is >= value (hi if none). */
+function lowerBound(codes: Uint32Array, value: number, lo = 0, hi = codes.length): number {
   while (lo < hi) {
     const mid = (lo + hi) >>> 1;
     if (codes[mid] < value) lo = mid + 1;

@@ -7,6 +7,7 @@ import { octreeSuite } from './octree';
 import { bihSuite } from './bih';
 import { bspSuite } from './bsp';
 import { kdtreeSuite } from './kdtree';
+import { labSuite } from './lab';
 import { layoutsSuite } from './layouts';
 import { rangeSuite } from './range';
 
@@ -18,6 +19,7 @@ export const suites: BenchSuite[] = [
   bihSuite,
   bspSuite,
   kdtreeSuite,
+  labSuite,
   layoutsSuite,
   rangeSuite,
 ];
