@@ -91,11 +91,23 @@ export function zRangeSearch(
 }
 
 /**
+ * BIGMIN and LITMAX read 32-bit codes bit by bit: a code outside [0, 2^32), a
+ * fraction, or corners out of order would give a meaningless jump, silently.
+ */
+function checkCodes(name: string, z: number, zMin: number, zMax: number): void {
+  requireInteger(`${name}: z`, z, 0, 2 ** 32 - 1);
+  requireInteger(`${name}: zMin`, zMin, 0, 2 ** 32 - 1);
+  requireInteger(`${name}: zMax`, zMax, 0, 2 ** 32 - 1);
+  if (zMin > zMax) throw new RangeError(`${name}: zMin (${zMin}) is greater than zMax (${zMax}); the box's corners are (min, max)`);
+}
+
+/**
  * BIGMIN (Tropf & Herzog 1981): the smallest Z-code greater than `z` whose point
  * lies in the box with corner codes zMin <= zMax. Requires zMin <= z < zMax and z
  * outside the box. Walks the bits from the top, comparing z with the box's corners.
  */
 export function bigmin(z: number, zMin: number, zMax: number): number {
+  checkCodes('bigmin', z, zMin, zMax);
   let result = 0;
   let min = zMin, max = zMax;
   for (let bit = 31; bit >= 0; bit--) {
@@ -127,6 +139,7 @@ export function bigmin(z: number, zMin: number, zMax: number): number {
  * the roles of the box's two corners exchanged.
  */
 export function litmax(z: number, zMin: number, zMax: number): number {
+  checkCodes('litmax', z, zMin, zMax);
   let result = 0;
   let min = zMin, max = zMax;
   for (let bit = 31; bit >= 0; bit--) {

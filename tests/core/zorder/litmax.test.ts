@@ -52,3 +52,13 @@ describe('zRangeSearchSplit (divide and conquer with BIGMIN and LITMAX)', () => 
     expect(() => zRangeSearchSplit(zSortPoints([[1, 1]]), 5, 0, 2, 3)).toThrow(/x1 must be an integer from 5/);
   });
 });
+
+describe('BIGMIN and LITMAX check their codes', () => {
+  it('refuse codes outside [0, 2^32), fractions, and corners out of order, by name', () => {
+    expect(() => bigmin(-1, 0, 10)).toThrow(/bigmin: z must be an integer from 0 to 4294967295, got -1/);
+    expect(() => bigmin(3, 0.5, 10)).toThrow(RangeError);
+    expect(() => litmax(3, 0, 2 ** 32)).toThrow(/litmax: zMax/);
+    expect(() => bigmin(3, 12, 10)).toThrow(/zMin \(12\) is greater than zMax \(10\)/);
+    expect(() => bigmin('3' as unknown as number, 0, 10)).toThrow(TypeError);
+  });
+});
