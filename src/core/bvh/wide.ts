@@ -25,7 +25,7 @@ import type { Hit, QueryCounters, Ray } from '../types';
 import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, SLAB_FAR_SCALE, SLAB_FAR_SHRINK } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
-import { LEAF_FLAG, isLeaf, rightChild, type BvhNodes, type BvhPrecision } from './layout';
+import { LEAF_FLAG, isLeaf, rightChild, type BvhNodes } from './layout';
 // The slack of the binary walk: a box tying with the closest hit is still entered (see CULL_SLACK there).
 import { CULL_SCALE, CULL_SHRINK } from './traverseStack';
 
@@ -35,17 +35,11 @@ export const BYTES_PER_WIDE_NODE_F64 = 208;
 export const bvhWideSource = 'src/core/bvh/wide.ts';
 export const BVH_WIDE_STEPS = ['collapse', 'visit4', 'leaf4', 'done4'] as const;
 
-export interface WideNodes {
-  precision: BvhPrecision;
-  buffer: ArrayBuffer;
-  bounds: Float32Array | Float64Array;
-  words: Uint32Array;
-  nodeCount: number;
-  /** bounds[] index where node n starts. */
-  floatStride: number;
-  /** words[] index of node n's first child word: n * wordStride + wordOffset. */
-  wordStride: number;
-  wordOffset: number;
+/**
+ * The wide nodes: the binary layout's buffer, views and strides (layout.ts), where
+ * words[n * wordStride + wordOffset + slot] is child word `slot` of node n.
+ */
+export interface WideNodes extends Omit<BvhNodes, 'triangles'> {
   /** The word of the root: an inner node 0, or a leaf word when the whole tree is one leaf, or WIDE_EMPTY. */
   rootWord: number;
   /** The root's box in the node layout, slot 0 (minX at 0, minY at 4, … maxZ at 20), for the first test. */
