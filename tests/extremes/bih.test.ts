@@ -13,6 +13,7 @@ import type { BihTree } from '../../src/core/bih/tree';
 import { accelerators } from '../../src/core/accelerators';
 import type { RangeSafeAccelerator } from '../../src/core/rangeSafe';
 import { runIsolated } from '../helpers/isolated';
+import { SLIVERS_SCRIPT, type Attempt } from '../helpers/worst-scenes';
 import { BruteForce } from '../../src/core/brute/brute';
 import { randomSoup, transformMesh } from '../../src/core/scenes/soup';
 import { randomRays, rayAt } from '../../src/core/scenes/rays';
@@ -171,34 +172,12 @@ describe('numerical extremes of the traversal', () => {
   });
 });
 
-/** Long slivers through one point, of random lengths on either side (as in the kd-tree's extremes), as script text. */
-const SLIVERS = `
-function slivers(n: number): { positions: Float64Array; indices: Uint32Array } {
-  let seed = 7;
-  const random = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
-  const positions = new Float64Array(9 * n), c = [0.1, 0.2, 0.3];
-  for (let i = 0; i < n; i++) {
-    const d = [random() * 2 - 1, random() * 2 - 1, random() * 2 - 1];
-    const l = Math.hypot(d[0], d[1], d[2]);
-    const a = random(), b = random();
-    for (let k = 0; k < 3; k++) {
-      positions[9 * i + k] = c[k] - a * d[k] / l;
-      positions[9 * i + 3 + k] = c[k] + b * d[k] / l;
-      positions[9 * i + 6 + k] = c[k] + b * d[k] / l + 1e-3 * d[(k + 1) % 3] / l;
-    }
-  }
-  return { positions, indices: Uint32Array.from({ length: 3 * n }, (_, i) => i) };
-}
-`;
-
-interface Attempt { ok: boolean; name?: string; message?: string; value?: unknown }
-
 describe('BIH builds on the worst scenes: bounded time and memory (a child process with a 256 MB heap)', () => {
   it('3 x 10^5 copies of a triangle centred at 0, and 10^5 slivers through one point: built and right; a small maxBytes is refused', () => {
     const run = runIsolated<{ copies: Attempt; slivers: Attempt; refused: Attempt }>(`
       import { Bih } from '@src/core/bih/bih';
       import { BruteForce } from '@src/core/brute/brute';
-      ${SLIVERS}
+      ${SLIVERS_SCRIPT}
       const attempt = (f: () => unknown): { ok: boolean; name?: string; message?: string; value?: unknown } => {
         try { return { ok: true, value: f() }; } catch (e) { return { ok: false, name: (e as Error).name, message: (e as Error).message }; }
       };

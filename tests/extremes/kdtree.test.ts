@@ -15,6 +15,7 @@ import {
 } from '../../src/core/kdtree';
 import { KDTREE_SCHEMA } from '../../src/core/kdtree/schema';
 import { runIsolated } from '../helpers/isolated';
+import { SLIVERS_SCRIPT, type Attempt } from '../helpers/worst-scenes';
 import { randomSoup, transformMesh } from '../../src/core/scenes/soup';
 import { randomRays, rayAt } from '../../src/core/scenes/rays';
 import { meshBounds } from '../../src/core/geometry/mesh';
@@ -159,40 +160,12 @@ describe('kd-tree bad input', () => {
   });
 });
 
-/**
- * Long slivers through one point, of random lengths on either side (so the
- * point is not the middle of the scene): the centre, median and VVH builds
- * once multiplied their references without end (500 slivers: 23 M references;
- * 2000: V8's "invalid size error" after ~20 s). The generator is text, run in
- * a child process with a 256 MB heap.
- */
-const SLIVERS = `
-function slivers(n: number): { positions: Float64Array; indices: Uint32Array } {
-  let seed = 7;
-  const random = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
-  const positions = new Float64Array(9 * n), c = [0.1, 0.2, 0.3];
-  for (let i = 0; i < n; i++) {
-    const d = [random() * 2 - 1, random() * 2 - 1, random() * 2 - 1];
-    const l = Math.hypot(d[0], d[1], d[2]);
-    const a = random(), b = random();
-    for (let k = 0; k < 3; k++) {
-      positions[9 * i + k] = c[k] - a * d[k] / l;
-      positions[9 * i + 3 + k] = c[k] + b * d[k] / l;
-      positions[9 * i + 6 + k] = c[k] + b * d[k] / l + 1e-3 * d[(k + 1) % 3] / l;
-    }
-  }
-  return { positions, indices: Uint32Array.from({ length: 3 * n }, (_, i) => i) };
-}
-`;
-
-interface Attempt { ok: boolean; name?: string; message?: string; value?: unknown }
-
 describe('kd-tree build budgets (options.maxBytes) hold on slivers through one point', () => {
   it.each([500, 2000])('%i slivers: centre, median and vvh stop with a RangeError naming maxBytes; sah and binned answer right', (n) => {
     const run = runIsolated<{ refused: Attempt[]; answered: Attempt[] }>(`
       import { KdTreeAccelerator } from '@src/core/kdtree';
       import { BruteForce } from '@src/core/brute/brute';
-      ${SLIVERS}
+      ${SLIVERS_SCRIPT}
       const mesh = slivers(${n});
       const attempt = (f: () => unknown): { ok: boolean; name?: string; message?: string; value?: unknown } => {
         try { return { ok: true, value: f() }; } catch (e) { return { ok: false, name: (e as Error).name, message: (e as Error).message }; }
