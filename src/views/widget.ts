@@ -4,6 +4,7 @@
  * a page composes several; both get the same implementation.
  */
 import { parseParams, type ParamSchema, type ParamValues } from './base/params';
+import { refreshReady } from './base/ready';
 
 export interface WidgetContext {
   /** 'global': arrow keys step this widget (a structure page); 'focus': only when focused (a slide). */
@@ -48,10 +49,14 @@ export function widgetNames(): string[] {
 /**
  * Creates a widget from its name and text parameters ("a=2 b=3" in a slide, or a
  * link's query). Bad parameters fall back to defaults; the notes say which.
+ * The root gets its data-ready flag at once (base/ready.ts): true for a widget
+ * that drew in its constructor, false while one of its pictures waits to draw.
  */
 export function createWidget(name: string, raw: URLSearchParams, ctx: WidgetContext): { widget: Widget; notes: string[] } {
   const definition = registry.get(name);
   if (!definition) throw new RangeError(`Unknown widget "${name}". Known widgets: ${widgetNames().join(', ')}`);
   const { values, notes } = parseParams(definition.schema, raw);
-  return { widget: definition.create(values, ctx), notes };
+  const widget = definition.create(values, ctx);
+  refreshReady(widget.element);
+  return { widget, notes };
 }

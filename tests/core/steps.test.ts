@@ -8,6 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { record } from '../../src/core/trace';
+import { fileStepMarkerCounts, stepMarkerCounts } from '../helpers/steps';
 import { mortonEncode2Loop, mortonEncode2Table, mortonEncode3Loop, hilbertEncode2, zRangeSearch, zSortPoints } from '../../src/core/zorder';
 
 function sources(dir: string): string[] {
@@ -15,12 +16,6 @@ function sources(dir: string): string[] {
     const path = join(dir, name);
     return statSync(path).isDirectory() ? sources(path) : path.endsWith('.ts') ? [path] : [];
   });
-}
-
-function markers(text: string): Map<string, number> {
-  const counts = new Map<string, number>();
-  for (const m of text.matchAll(/\/\/ @step ([\w-]+)/g)) counts.set(m[1], (counts.get(m[1]) ?? 0) + 1);
-  return counts;
 }
 
 /** Step names passed to a tracer call in the file: `trace?.({ step: 'x'` or `trace({ step: 'x'`. */
@@ -31,7 +26,7 @@ function emitted(text: string): Set<string> {
 describe('@step markers', () => {
   for (const file of sources('src/core')) {
     const text = readFileSync(file, 'utf8');
-    const marks = markers(text);
+    const marks = stepMarkerCounts(text);
     const steps = emitted(text);
     if (marks.size === 0 && steps.size === 0) continue;
     it(`${file}: each emitted step has exactly one marker`, () => {
@@ -42,9 +37,9 @@ describe('@step markers', () => {
 
   it('recorded Z-order runs emit only steps that are marked in their source', () => {
     const files = {
-      morton: markers(readFileSync('src/core/zorder/morton.ts', 'utf8')),
-      hilbert: markers(readFileSync('src/core/zorder/hilbert.ts', 'utf8')),
-      zrange: markers(readFileSync('src/core/zorder/zrange.ts', 'utf8')),
+      morton: fileStepMarkerCounts('src/core/zorder/morton.ts'),
+      hilbert: fileStepMarkerCounts('src/core/zorder/hilbert.ts'),
+      zrange: fileStepMarkerCounts('src/core/zorder/zrange.ts'),
     };
     const runs: [keyof typeof files, { step: string }[]][] = [
       ['morton', record((trace) => mortonEncode2Loop(3, 2, trace)).events],

@@ -1,5 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { canvasSignature, closeBrowser, litPixels, open } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, ready } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -19,7 +19,7 @@ describe('every route', () => {
   for (const route of ROUTES) {
     it(`${route} loads without console errors`, async () => {
       const { page, errors } = await open(route);
-      await page.waitForTimeout(300);
+      await ready(page);
       expect(errors).toEqual([]);
       expect(await page.locator('main').innerText()).not.toBe('');
       await page.close();
@@ -68,15 +68,15 @@ describe('the Z-order riddle', () => {
     const canvas = '.riddle canvas';
     const before = await canvasSignature(page, canvas);
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(100);
+    await ready(page);
     const line1 = await page.locator('.code-line.current').innerText();
     expect(line1).toContain('@step take-x-bit');
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(await page.locator('.code-line.current').innerText()).toContain('@step take-y-bit');
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(150);
+    await ready(page);
     expect(await canvasSignature(page, canvas)).not.toBe(before);
     await expect(page.getByTestId('step-position').innerText()).resolves.toBe('4 / 12');
     await page.keyboard.press('ArrowLeft');
@@ -93,7 +93,7 @@ describe('the Z-order riddle', () => {
     await expect(page.getByTestId('step-position').innerText()).resolves.toBe('4 / 12');
     await expect(page.getByTestId('operand-a').inputValue()).resolves.toBe('5');
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(50);
+    await ready(page);
     expect(page.url()).toMatch(/step=5/);
     expect(page.url()).toMatch(/a=5/);
     await page.reload();
@@ -118,7 +118,7 @@ describe('the Z-order riddle', () => {
   it('the 3D riddle interleaves three operands and its canvas is not blank', async () => {
     const { page, errors } = await open('#/zorder?view=3d');
     await page.keyboard.press('End');
-    await page.waitForTimeout(300);
+    await ready(page);
     expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(500);
     await expect(page.getByTestId('riddle-result').innerText()).resolves.toBe('= 29');
     expect(errors).toEqual([]);
@@ -133,18 +133,18 @@ describe('the curves', () => {
     expect(await litPixels(page, first)).toBeGreaterThan(1000);
     const before = await canvasSignature(page, first);
     await page.keyboard.press('End');
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(await canvasSignature(page, first)).not.toBe(before);
     await page.close();
   });
 
   it('the 3D canvas is not blank and changes as the curve grows', async () => {
     const { page, errors } = await open('#/zorder?part=curves&view=3d');
-    await page.waitForTimeout(300);
+    await ready(page);
     expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(500);
     const before = await canvasSignature(page, 'canvas.view3d');
     await page.keyboard.press('End');
-    await page.waitForTimeout(300);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view3d')).not.toBe(before);
     expect(errors).toEqual([]);
     await page.close();
@@ -168,7 +168,7 @@ describe('the range query', () => {
   it('steps to the end and reports the points in the rectangle', async () => {
     const { page, errors } = await open('#/zorder?part=range');
     await page.keyboard.press('End');
-    await page.waitForTimeout(100);
+    await ready(page);
     await expect(page.getByTestId('step-caption').innerText()).resolves.toMatch(/done, \d+ points found/);
     expect(await page.locator('.code-line.current').innerText()).toContain('@step done');
     expect(errors).toEqual([]);

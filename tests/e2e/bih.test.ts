@@ -1,7 +1,7 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { Bih2 } from '../../src/core/bih';
 import { randomBoxes2 } from '../../src/core/scenes/scenes2d';
-import { canvasSignature, closeBrowser, litPixels, open } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, ready } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -10,7 +10,7 @@ describe('the BIH page', () => {
     it(`part ${part} loads without console errors (${view})`, async () => {
       const { page, errors } = await open(`#/bih?part=${part}&view=${view}`);
       await page.waitForSelector('[data-widget]');
-      await page.waitForTimeout(300);
+      await ready(page);
       expect(errors).toEqual([]);
       await page.close();
     });
@@ -21,7 +21,7 @@ describe('the BIH page', () => {
     const tree = new Bih2({ boxes: randomBoxes2(10, 1, 0.16) }, { maxLeafSize: 1 }).tree;
     const { page, errors } = await open('#/bih');
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(100);
+    await ready(page);
     const widget = page.locator('[data-widget="bih-traversal"]');
     expect(await widget.getAttribute('data-node')).toBe('0');
     expect(Number(await widget.getAttribute('data-clip-l'))).toBe(tree.clipL(0));
@@ -37,7 +37,7 @@ describe('the BIH page', () => {
   it('stepping changes the picture and the lit line; the 3D view is not blank', async () => {
     const { page, errors } = await open('#/bih');
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(100);
+    await ready(page);
     const one = await canvasSignature(page, 'canvas.view2d');
     const lines = new Set<string>();
     const total = Number((await page.getByTestId('step-position').innerText()).split('/')[1]);
@@ -46,13 +46,13 @@ describe('the BIH page', () => {
       await page.keyboard.press('ArrowRight');
     }
     lines.add(await page.locator('.code-line.current').innerText());
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view2d')).not.toBe(one);
     // The default ray meets both planes' cases, pushes, pops and a hit: every step's line is lit on the way.
     expect(lines.size).toBe(5);
     expect(await page.getByTestId('step-caption').innerText()).toMatch(/hit|Pop|Снимаем/);
     const three = await open('#/bih?view=3d&step=4');
-    await three.page.waitForTimeout(600);
+    await ready(three.page);
     expect(await litPixels(three.page, 'canvas.view3d')).toBeGreaterThan(2000);
     expect(three.errors).toEqual([]);
     await three.page.close();

@@ -2,7 +2,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { buildBsp, lectureFloorPlan, traverseFromEye, BSP_BUILD_STEPS } from '../../src/core/bsp';
 import { record } from '../../src/core/trace';
 import type { BspBuildEvent } from '../../src/core/bsp';
-import { canvasSignature, closeBrowser, litPixels, open } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, ready } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -14,7 +14,7 @@ describe('the classic BSP page', () => {
     it(`part ${part} loads without console errors (${view})`, async () => {
       const { page, errors } = await open(`#/bsp?part=${part}&view=${view}`);
       await page.waitForSelector('[data-widget]');
-      await page.waitForTimeout(300);
+      await ready(page);
       expect(errors).toEqual([]);
       await page.close();
     });
@@ -22,10 +22,10 @@ describe('the classic BSP page', () => {
 
   it('stepping the build changes the picture, the caption and the lit code line', async () => {
     const { page, errors } = await open('#/bsp?part=build');
-    await page.waitForTimeout(200);
+    await ready(page);
     const before = await canvasSignature(page, 'canvas.view2d');
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view2d')).not.toBe(before);
     await expect(page.locator('.code-line.current').innerText()).resolves.toContain('@step choose-splitter');
     await page.keyboard.press('ArrowRight');
@@ -42,14 +42,14 @@ describe('the classic BSP page', () => {
     expect(split).toBeGreaterThan(0);
     const e = events[split] as Extract<BspBuildEvent, { step: 'split' }>;
     const { page, errors } = await open(`#/bsp?part=build&scene=floor&splitter=first&step=${split}`);
-    await page.waitForTimeout(200);
+    await ready(page);
     const widget = page.locator('[data-widget="bsp-build"]');
     // Before the cut: the whole segment; after: its two pieces, named <n>f and <n>b.
     const name = String(e.polygon);
     expect((await widget.getAttribute('data-alive'))!.split(' ')).toContain(name);
     const before = await canvasSignature(page, 'canvas.view2d');
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(100);
+    await ready(page);
     await expect(page.locator('.code-line.current').innerText()).resolves.toContain('@step split');
     const alive = (await widget.getAttribute('data-alive'))!.split(' ');
     expect(alive).toContain(`${name}f`);
@@ -67,12 +67,12 @@ describe('the classic BSP page', () => {
     const order = traverseFromEye(tree, EYE, 'far-to-near');
     const { page, errors } = await open('#/bsp?part=painter&scene=floor');
     await page.keyboard.press('End');
-    await page.waitForTimeout(100);
+    await ready(page);
     const shown = await page.locator('[data-testid="bsp-order"] li').evaluateAll((items) => items.map((li) => Number(li.getAttribute('data-fragment'))));
     expect(shown).toEqual(order);
     // near-to-far is the same walk with the two calls swapped.
     await page.getByTestId('bsp-order-select').selectOption('near-to-far');
-    await page.waitForTimeout(100);
+    await ready(page);
     const reversed = await page.locator('[data-testid="bsp-order"] li').evaluateAll((items) => items.map((li) => Number(li.getAttribute('data-fragment'))));
     expect(reversed).toEqual(traverseFromEye(tree, EYE, 'near-to-far'));
     expect(errors).toEqual([]);
@@ -82,7 +82,7 @@ describe('the classic BSP page', () => {
   it('dragging the eye re-records the painter\'s walk', async () => {
     const { page, errors } = await open('#/bsp?part=painter');
     await page.keyboard.press('End');
-    await page.waitForTimeout(150);
+    await ready(page);
     const order = await page.locator('[data-widget="bsp-painter"]').getAttribute('data-order');
     const box = (await page.locator('canvas.view2d').boundingBox())!;
     // The eye is the largest patch of its red; find its centre.
@@ -101,7 +101,7 @@ describe('the classic BSP page', () => {
     await page.mouse.down();
     await page.mouse.move(box.x + eye![0] + 160, box.y + eye![1] - 150, { steps: 6 });
     await page.mouse.up();
-    await page.waitForTimeout(150);
+    await ready(page);
     expect(await page.locator('[data-widget="bsp-painter"]').getAttribute('data-order')).not.toBe(order);
     expect(page.url()).toMatch(/ex=/);
     expect(errors).toEqual([]);
@@ -111,7 +111,7 @@ describe('the classic BSP page', () => {
   it('the cull walk colours boxes and counts culled subtrees', async () => {
     const { page, errors } = await open('#/bsp?part=cull');
     await page.keyboard.press('End');
-    await page.waitForTimeout(100);
+    await ready(page);
     const counts = await page.getByTestId('bsp-cull-counts').innerText();
     expect(counts).toMatch(/culled [1-9]/);
     expect(Number(await page.locator('[data-widget="bsp-cull"]').getAttribute('data-culled'))).toBeGreaterThan(0);
@@ -122,11 +122,11 @@ describe('the classic BSP page', () => {
 
   it('the 3D room in BSP order differs from the same polygons in arbitrary order', async () => {
     const { page, errors } = await open('#/bsp?part=3d');
-    await page.waitForTimeout(600);
+    await ready(page);
     expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(5000);
     const bsp = await canvasSignature(page, 'canvas.view3d');
     await page.getByTestId('bsp-3d-order').selectOption('arbitrary');
-    await page.waitForTimeout(400);
+    await ready(page);
     const arbitrary = await canvasSignature(page, 'canvas.view3d');
     expect(arbitrary).not.toBe(bsp);
     expect(page.url()).toMatch(/order=arbitrary/);
@@ -136,7 +136,7 @@ describe('the classic BSP page', () => {
 
   it('the 3D build draws the room and the splitter plane', async () => {
     const { page, errors } = await open('#/bsp?part=build&view=3d&step=3');
-    await page.waitForTimeout(600);
+    await ready(page);
     expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(5000);
     expect(errors).toEqual([]);
     await page.close();

@@ -1,5 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { canvasSignature, closeBrowser, litPixels, open, rayOriginHandle } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, rayOriginHandle, ready } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -8,7 +8,7 @@ describe('the BVH page', () => {
     it(`part ${part} loads without console errors`, async () => {
       const { page, errors } = await open(`#/bvh?part=${part}`);
       await page.waitForSelector('[data-widget]');
-      await page.waitForTimeout(200);
+      await ready(page);
       expect(errors).toEqual([]);
       await page.close();
     });
@@ -49,7 +49,7 @@ describe('the BVH page', () => {
     const stackSignature = await canvasSignature(page, '[data-testid="bvh-col-stack"] canvas.view2d');
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(100);
+    await ready(page);
     // Both walks moved: each lights one line of its own source, a `// @step` line.
     for (const code of [skipCode, stackCode]) {
       expect(await code.locator('.code-line.current').count()).toBe(1);
@@ -121,7 +121,7 @@ describe('the BVH page', () => {
     await page.mouse.down();
     await page.mouse.move(box.x + origin![0] + 3, box.y + origin![1] + 140, { steps: 6 });
     await page.mouse.up();
-    await page.waitForTimeout(150);
+    await ready(page);
     expect(page.url()).toMatch(/oy=/);
     // The other picture follows: the stack walk was re-recorded for the new ray too.
     expect(await canvasSignature(page, '[data-testid="bvh-col-stack"] canvas.view2d')).not.toBe(stackSignature);
@@ -137,11 +137,11 @@ describe('the BVH page', () => {
   it('the 3D traversal (both walks, and one alone) and the 3D frustum draw their canvases', async () => {
     for (const part of ['traversal', 'traversal&mode=stack', 'frustum']) {
       const { page, errors } = await open(`#/bvh?part=${part}&view=3d`);
-      await page.waitForTimeout(400);
+      await ready(page);
       expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(2000);
       const before = await canvasSignature(page, 'canvas.view3d');
       await page.keyboard.press('End');
-      await page.waitForTimeout(300);
+      await ready(page);
       expect(await canvasSignature(page, 'canvas.view3d')).not.toBe(before);
       expect(errors).toEqual([]);
       await page.close();

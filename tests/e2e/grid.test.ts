@@ -1,6 +1,6 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { canvasSignature, closeBrowser, litPixels, open, rayOriginHandle } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, rayOriginHandle, ready } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -14,7 +14,7 @@ describe('the regular-grid page', () => {
     it(`${hash} loads without console errors`, async () => {
       const { page, errors } = await open(hash);
       await page.waitForSelector('[data-widget]');
-      await page.waitForTimeout(300);
+      await ready(page);
       expect(errors).toEqual([]);
       await page.close();
     });
@@ -22,7 +22,7 @@ describe('the regular-grid page', () => {
 
   it('stepping the DDA changes the picture, the lit line and tMax; the walk meets the mailbox and stops at a hit', async () => {
     const { page, errors } = await open('#/grid');
-    await page.waitForTimeout(100);
+    await ready(page);
     const before = await canvasSignature(page, 'canvas.view2d');
     const steps: string[] = [];
     const total = Number((await page.getByTestId('step-position').innerText()).split('/')[1]);
@@ -34,7 +34,7 @@ describe('the regular-grid page', () => {
       steps.push(s.step);
       tMax.add(s.tMax);
     }
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view2d')).not.toBe(before);
     expect(steps[0]).toBe('enter-grid');
     expect(steps).toContain('step');
@@ -72,7 +72,7 @@ describe('the regular-grid page', () => {
     await page.mouse.down();
     await page.mouse.move(box.x + origin![0], box.y + origin![1] - 150, { steps: 5 });
     await page.mouse.up();
-    await page.waitForTimeout(150);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view2d')).not.toBe(signature);
     expect(page.url()).toMatch(/oy=/);
     await page.keyboard.press('End');
@@ -85,7 +85,7 @@ describe('the regular-grid page', () => {
     const before = await page.getByTestId('step-position').innerText();
     await page.getByTestId('grid-resolution').fill('16');
     await page.getByTestId('grid-resolution').dispatchEvent('change');
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(page.url()).toMatch(/resolution=16/);
     expect(await page.getByTestId('step-position').innerText()).not.toBe(before);
     await page.getByTestId('grid-resolution').fill('0');
@@ -98,14 +98,14 @@ describe('the regular-grid page', () => {
 
   it('the 3D view draws the mesh and the voxels, and a click re-aims the ray', async () => {
     const { page, errors } = await open('#/grid?view=3d');
-    await page.waitForTimeout(500);
+    await ready(page);
     for (let i = 0; i < 8; i++) await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(200);
+    await ready(page);
     expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(2000);
     const before = await page.getByTestId('step-position').innerText();
     const box = (await page.locator('canvas.view3d').boundingBox())!;
     await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-    await page.waitForTimeout(300);
+    await ready(page);
     expect(await page.getByTestId('step-position').innerText()).not.toBe(before);
     expect(errors).toEqual([]);
     await page.close();

@@ -40,6 +40,17 @@ export async function open(hash: string, viewport = { width: 1280, height: 900 }
   return { page, errors };
 }
 
+/**
+ * Waits until every widget on the page (under `scope`, a selector) shows what it was last asked to:
+ * its root's data-ready is true once it has recorded and every picture in it has drawn
+ * (src/views/base/ready.ts). Call it after a load, a key, a drag or a changed field instead
+ * of sleeping; a page without widgets is ready at once.
+ */
+export async function ready(page: Page, scope = ''): Promise<void> {
+  await page.waitForFunction((within) => [...document.querySelectorAll(`${within} .widget[data-widget]`)]
+    .every((root) => root.getAttribute('data-ready') === 'true'), scope);
+}
+
 /** Counts pixels of a canvas that differ from its most common colour: 0 means blank. */
 export async function litPixels(page: Page, selector: string): Promise<number> {
   return page.evaluate((sel) => {

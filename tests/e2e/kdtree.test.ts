@@ -1,5 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { canvasSignature, closeBrowser, litPixels, open } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, ready } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -8,7 +8,7 @@ describe('the kd-tree page', () => {
     it(`part ${part} loads without console errors, in 2D`, async () => {
       const { page, errors } = await open(`#/kdtree?part=${part}`);
       await page.waitForSelector('[data-widget]');
-      await page.waitForTimeout(200);
+      await ready(page);
       expect(errors).toEqual([]);
       await page.close();
     });
@@ -59,7 +59,7 @@ describe('the kd-tree page', () => {
     await page.mouse.down();
     await page.mouse.move(box.x + origin![0] + 3, box.y + origin![1] - 120, { steps: 5 });
     await page.mouse.up();
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view2d')).not.toBe(signature);
     expect(page.url()).toMatch(/oy=/);
     expect(await page.getByTestId('step-position').innerText()).not.toBe('');
@@ -69,12 +69,12 @@ describe('the kd-tree page', () => {
 
   it('the 3D traversal draws the mesh and a click re-aims the ray', async () => {
     const { page, errors } = await open('#/kdtree?view=3d&strategy=sah');
-    await page.waitForTimeout(500);
+    await ready(page);
     expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(2000);
     const before = await page.getByTestId('step-position').innerText();
     const box = (await page.locator('canvas.view3d').boundingBox())!;
     await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-    await page.waitForTimeout(300);
+    await ready(page);
     expect(await page.getByTestId('step-position').innerText()).not.toBe(before);
     expect(errors).toEqual([]);
     await page.close();

@@ -1,6 +1,6 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { canvasSignature, closeBrowser, litPixels, open, rayOriginHandle } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, rayOriginHandle, ready } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -45,7 +45,7 @@ describe('the octree page', () => {
     it(`${hash} loads without console errors`, async () => {
       const { page, errors } = await open(hash);
       await page.waitForSelector('[data-widget]');
-      await page.waitForTimeout(300);
+      await ready(page);
       expect(errors).toEqual([]);
       await page.close();
     });
@@ -54,7 +54,7 @@ describe('the octree page', () => {
   for (const view of ['2d', '3d'] as const) {
     it(`${view}: children are visited in the order of their entry parameters, and every lit exit-table cell is the table's`, async () => {
       const { page, errors } = await open(`#/octree?view=${view}`);
-      await page.waitForTimeout(200);
+      await ready(page);
       const steps = await walk(page);
       const entries = new Map<string, number[]>();
       let exits = 0;
@@ -87,9 +87,9 @@ describe('the octree page', () => {
 
   it('the 3D view is not blank, shows the mirroring bits, and a click re-aims the ray', async () => {
     const { page, errors } = await open('#/octree?view=3d');
-    await page.waitForTimeout(500);
+    await ready(page);
     for (let i = 0; i < 6; i++) await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(200);
+    await ready(page);
     expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(2000);
     // The default ray goes down and into the screen: y and z are mirrored, a = 011.
     expect((await state(page)).a).toBe('011 (3)');
@@ -97,7 +97,7 @@ describe('the octree page', () => {
     const before = await page.getByTestId('step-position').innerText();
     const box = (await page.locator('canvas.view3d').boundingBox())!;
     await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-    await page.waitForTimeout(300);
+    await ready(page);
     expect(await page.getByTestId('step-position').innerText()).not.toBe(before);
     expect(errors).toEqual([]);
     await page.close();
@@ -105,11 +105,11 @@ describe('the octree page', () => {
 
   it('hiz in 3D draws the scene, the camera frustum and the nodes', async () => {
     const { page, errors } = await open('#/octree?part=hiz&view=3d&mode=average');
-    await page.waitForTimeout(400);
+    await ready(page);
     const before = await litPixels(page, 'canvas.view3d');
     expect(before).toBeGreaterThan(2000);
     await page.keyboard.press('End');
-    await page.waitForTimeout(300);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view3d')).not.toBe('');
     expect(await litPixels(page, 'canvas.view3d')).not.toBe(before);
     expect(errors).toEqual([]);
@@ -127,7 +127,7 @@ describe('the octree page', () => {
     await page.mouse.down();
     await page.mouse.move(box.x + origin![0] + 40, box.y + origin![1] - 120, { steps: 5 });
     await page.mouse.up();
-    await page.waitForTimeout(150);
+    await ready(page);
     await page.keyboard.press('End');
     expect(JSON.stringify(await state(page))).not.toBe(before);
     expect(page.url()).toMatch(/ox=/);
@@ -136,14 +136,14 @@ describe('the octree page', () => {
 
   it('stepping the 2D traversal changes the picture and the lit source line', async () => {
     const { page } = await open('#/octree');
-    await page.waitForTimeout(100);
+    await ready(page);
     const before = await canvasSignature(page, 'canvas.view2d');
     const lines = new Set<string>();
     for (let i = 0; i < 6; i++) {
       await page.keyboard.press('ArrowRight');
       lines.add(await page.locator('.code-line.current').innerText());
     }
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view2d')).not.toBe(before);
     expect(lines.size).toBeGreaterThan(2);
     for (const line of lines) expect(line).toMatch(/@step /);
@@ -169,7 +169,7 @@ describe('the octree page', () => {
     const wrong = Number(await page.getByTestId('hiz-wrong').getAttribute('data-count'));
     expect(wrong).toBeGreaterThan(0);
     await page.keyboard.press('End');
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(Number((await state(page))['culled wrongly (red)'])).toBe(wrong);
     // Red outlines are on the canvas.
     const red = await page.evaluate(() => {
@@ -189,10 +189,10 @@ describe('the octree page', () => {
 
   it('hiz: stepping fills the tiles and counts culled nodes', async () => {
     const { page } = await open('#/octree?part=hiz');
-    await page.waitForTimeout(100);
+    await ready(page);
     const before = await canvasSignature(page, 'canvas.view2d');
     await page.keyboard.press('End');
-    await page.waitForTimeout(100);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view2d')).not.toBe(before);
     const s = await state(page);
     expect(Number(s['subtrees culled by tiles'])).toBeGreaterThan(0);
@@ -205,13 +205,13 @@ describe('the octree page', () => {
 describe('octree voxels', () => {
   it('draws the occupied leaves as voxels, in 3D even from a 2D link, and refines with the depth limit', async () => {
     const { page, errors } = await open('#/octree?part=voxels');
-    await page.waitForTimeout(500);
+    await ready(page);
     await expect(page.getByTestId('view-3d').getAttribute('class')).resolves.toBe('active');
     expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(2000);
     const before = await canvasSignature(page, 'canvas.view3d');
     const leavesBefore = await page.locator('.state-table tr:nth-child(2) td').innerText();
     await page.getByTestId('voxels-depth').fill('7');
-    await page.waitForTimeout(800);
+    await ready(page);
     expect(await canvasSignature(page, 'canvas.view3d')).not.toBe(before);
     expect(Number(await page.locator('.state-table tr:nth-child(2) td').innerText())).toBeGreaterThan(Number(leavesBefore));
     expect(errors).toEqual([]);

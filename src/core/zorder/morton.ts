@@ -18,6 +18,9 @@
 import type { Tracer } from '../trace';
 import { requireInteger } from '../errors';
 
+/** This file, for the code panel that shows it. */
+export const mortonSource = 'src/core/zorder/morton.ts';
+
 const MAX16 = 0xffff;
 const MAX10 = 0x3ff;
 const MAX21 = 0x1fffff;

@@ -32,6 +32,7 @@ export interface ZRangeEvent {
 }
 
 export const ZRANGE_STEPS = ['start', 'inside', 'outside', 'jump', 'done'] as const;
+export const zRangeSource = 'src/core/zorder/zrange.ts';
 
 /** A set of 2D integer points sorted by Z-code: the flat "tree" a UB-tree indexes. */
 export interface ZSortedPoints {

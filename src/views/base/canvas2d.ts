@@ -5,7 +5,10 @@
  *
  * A view supplies `draw(ctx, view)` in world coordinates and optionally
  * `hover(x, y)` returning a tooltip and `drag` handlers; this class owns the rest.
+ * Its element carries data-drawn (base/ready.ts): false while a draw is pending.
  */
+import { markDrawn } from './ready';
+
 export interface WorldRect { minX: number; minY: number; maxX: number; maxY: number }
 
 export interface DragHandler {
@@ -38,6 +41,8 @@ export class Canvas2D {
   private cssWidth = 1;
   private cssHeight = 1;
   private frame = 0;
+  /** Laid out at least once: before that a draw is at 1 px and does not count as drawn. */
+  private sized = false;
   private dragging: { kind: 'pan'; x: number; y: number } | { kind: 'handle'; handler: DragHandler } | null = null;
 
   draw: (ctx: CanvasRenderingContext2D, view: Canvas2D) => void = () => {};
@@ -57,6 +62,7 @@ export class Canvas2D {
     this.element.className = 'canvas-wrap';
     this.element.style.height = `${options.height ?? 420}px`;
     this.element.append(this.canvas, this.tooltip);
+    markDrawn(this.element, false);
     const ctx = this.canvas.getContext('2d');
     if (!ctx) throw new Error('This browser cannot draw on a 2D canvas.');
     this.ctx = ctx;
@@ -107,6 +113,7 @@ export class Canvas2D {
 
   /** Redraws on the next animation frame (many changes in one frame draw once). */
   requestDraw(): void {
+    markDrawn(this.element, false);
     if (this.frame) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
@@ -121,6 +128,7 @@ export class Canvas2D {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, this.cssWidth, this.cssHeight);
     this.draw(ctx, this);
+    if (this.sized || this.undisplayed()) markDrawn(this.element, true);
   }
 
   dispose(): void {
@@ -129,7 +137,13 @@ export class Canvas2D {
     this.element.remove();
   }
 
+  /** In the page but not laid out (display: none): it shows nothing, so it waits for nothing. */
+  private undisplayed(): boolean {
+    return this.element.isConnected && this.element.getClientRects().length === 0;
+  }
+
   private resize(): void {
+    this.sized = true;
     const rect = this.element.getBoundingClientRect();
     this.cssWidth = Math.max(1, rect.width);
     this.cssHeight = Math.max(1, rect.height);

@@ -3,9 +3,11 @@
  * container, a perspective camera with OrbitControls, resize with the container,
  * render on demand (only when something changed), and a dispose() that frees the
  * GPU objects and the WebGL context itself, so route changes leak no contexts.
+ * Its element carries data-drawn (base/ready.ts): false while a render is pending.
  */
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { markDrawn } from './ready';
 
 export class ThreeView {
   readonly element: HTMLElement;
@@ -17,6 +19,8 @@ export class ThreeView {
   private frame = 0;
   private disposed = false;
   private framed: [THREE.Vector3, THREE.Vector3] | null = null;
+  /** Laid out at least once: before that a render is at the default size and does not count as drawn. */
+  private sized = false;
 
   constructor(label: string, height = 420) {
     this.element = document.createElement('div');
@@ -30,6 +34,7 @@ export class ThreeView {
     this.renderer.domElement.setAttribute('aria-label', label);
     this.renderer.domElement.className = 'view3d';
     this.element.append(this.renderer.domElement);
+    markDrawn(this.element, false);
     this.camera = new THREE.PerspectiveCamera(45, 2, 0.01, 1000);
     this.camera.position.set(2.2, 1.8, 2.6);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
@@ -73,7 +78,9 @@ export class ThreeView {
   }
 
   requestRender(): void {
-    if (this.frame || this.disposed) return;
+    if (this.disposed) return;
+    markDrawn(this.element, false);
+    if (this.frame) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
       this.render();
@@ -83,6 +90,7 @@ export class ThreeView {
   render(): void {
     if (this.disposed) return;
     this.renderer.render(this.scene, this.camera);
+    if (this.sized || (this.element.isConnected && this.element.getClientRects().length === 0)) markDrawn(this.element, true);
   }
 
   /** Removes and frees every object of a group (geometries and materials). */
@@ -106,6 +114,7 @@ export class ThreeView {
   }
 
   private resize(): void {
+    this.sized = true;
     const rect = this.element.getBoundingClientRect();
     const width = Math.max(1, rect.width), height = Math.max(1, rect.height);
     this.renderer.setSize(width, height, true);

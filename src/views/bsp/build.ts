@@ -7,8 +7,8 @@
  * a translucent quad.
  */
 import * as THREE from 'three';
-import buildSource from '../../core/bsp/build.ts?raw';
-import type { BspBuildEvent } from '../../core/bsp';
+import buildText from '../../core/bsp/build.ts?raw';
+import { bspBuildSource, type BspBuildEvent } from '../../core/bsp';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
 import { ThreeView } from '../base/three-view';
@@ -105,7 +105,7 @@ class BspBuildWidget implements Widget {
   readonly element: HTMLElement;
   private readonly cursor = new Cursor();
   private readonly stepper: Stepper;
-  private readonly code = new CodePanel(buildSource, 'src/core/bsp/build.ts');
+  private readonly code = new CodePanel(buildText, bspBuildSource);
   private readonly state = new StatePanel(t('State', 'Состояние'));
   private readonly diagram = new TreeDiagram(t('The tree (nodes named by their splitter)', 'Дерево (узлы названы по разбивающему полигону)'), 300);
   private readonly error = el('p', { class: 'field-error', role: 'alert', 'data-testid': 'bsp-error' });

@@ -5,8 +5,8 @@
  * cone. Outside one line: the subtree is culled whole; inside all: accepted
  * whole; otherwise the walk descends. Boxes are coloured by what happened.
  */
-import cullSource from '../../core/bsp/cull.ts?raw';
-import { cullBsp, viewCone2, type BspCullEvent, type BspCullResult } from '../../core/bsp';
+import cullText from '../../core/bsp/cull.ts?raw';
+import { bspCullSource, cullBsp, viewCone2, type BspCullEvent, type BspCullResult } from '../../core/bsp';
 import { record } from '../../core/trace';
 import type { Vec3 } from '../../core/types';
 import { Cursor } from '../base/cursor';
@@ -54,7 +54,7 @@ class BspCullWidget implements Widget {
   readonly element: HTMLElement;
   private readonly cursor = new Cursor();
   private readonly stepper: Stepper;
-  private readonly code = new CodePanel(cullSource, 'src/core/bsp/cull.ts');
+  private readonly code = new CodePanel(cullText, bspCullSource);
   private readonly state = new StatePanel(t('State', 'Состояние'));
   private readonly diagram = new TreeDiagram(t('The tree', 'Дерево'), 260);
   private readonly counts = el('p', { class: 'bsp-stats', 'data-testid': 'bsp-cull-counts' });

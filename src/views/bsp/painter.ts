@@ -3,8 +3,8 @@
  * the eye (far subtree, the node's own polygons, near subtree) numbers the
  * segments in the order they are drawn. near-to-far swaps the two calls.
  */
-import traverseSource from '../../core/bsp/traverse.ts?raw';
-import { traverseFromEye, type BspOrder, type BspTraverseEvent } from '../../core/bsp';
+import traverseText from '../../core/bsp/traverse.ts?raw';
+import { bspTraverseSource, traverseFromEye, type BspOrder, type BspTraverseEvent } from '../../core/bsp';
 import { record } from '../../core/trace';
 import type { Vec3 } from '../../core/types';
 import { Cursor } from '../base/cursor';
@@ -57,7 +57,7 @@ class BspPainterWidget implements Widget {
   readonly element: HTMLElement;
   private readonly cursor = new Cursor();
   private readonly stepper: Stepper;
-  private readonly code = new CodePanel(traverseSource, 'src/core/bsp/traverse.ts');
+  private readonly code = new CodePanel(traverseText, bspTraverseSource);
   private readonly state = new StatePanel(t('State', 'Состояние'));
   private readonly stack = new StackPanel(t('Stack (top first)', 'Стек (вершина сверху)'), t('empty', 'пуст'));
   private readonly diagram = new TreeDiagram(t('The tree', 'Дерево'), 240);

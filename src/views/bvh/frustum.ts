@@ -7,8 +7,8 @@
  * frustum drawn as lines, culled boxes grey.
  */
 import * as THREE from 'three';
-import frustumSource from '../../core/bvh/frustum.ts?raw';
-import { cullBvhFrustum, frustumFromCamera, type BVH, type BvhFrustumEvent, type FrustumCamera } from '../../core/bvh';
+import frustumText from '../../core/bvh/frustum.ts?raw';
+import { bvhFrustumSource, cullBvhFrustum, frustumFromCamera, type BVH, type BvhFrustumEvent, type FrustumCamera } from '../../core/bvh';
 import { record } from '../../core/trace';
 import type { Vec3 } from '../../core/types';
 import { Cursor } from '../base/cursor';
@@ -47,7 +47,7 @@ class BvhFrustumWidget implements Widget {
   readonly element: HTMLElement;
   private readonly cursor = new Cursor();
   private readonly stepper: Stepper;
-  private readonly code = new CodePanel(frustumSource, 'src/core/bvh/frustum.ts');
+  private readonly code = new CodePanel(frustumText, bvhFrustumSource);
   private readonly state = new StatePanel(t('Culling', 'Отсечение'));
   private view2d: Canvas2D | null = null;
   private view3d: ThreeView | null = null;

@@ -4,8 +4,8 @@
  * tree; the table compares how tight each bound is and how many nodes and
  * primitives each traversal visits on the same ray.
  */
-import sphereSource from '../../core/bvh/sphereTree.ts?raw';
-import { buildSphereTree, sphereTreeTightness, traverseBvhStack, traverseSphereTree, type BvhSphereEvent, type BvhTraversalCounters, type SphereTree } from '../../core/bvh';
+import sphereText from '../../core/bvh/sphereTree.ts?raw';
+import { buildSphereTree, sphereTreeSource, sphereTreeTightness, traverseBvhStack, traverseSphereTree, type BvhSphereEvent, type BvhTraversalCounters, type SphereTree } from '../../core/bvh';
 import { record } from '../../core/trace';
 import type { Ray } from '../../core/types';
 import { Cursor } from '../base/cursor';
@@ -38,7 +38,7 @@ class BvhSpheresWidget implements Widget {
   readonly element: HTMLElement;
   private readonly cursor = new Cursor();
   private readonly stepper: Stepper;
-  private readonly code = new CodePanel(sphereSource, 'src/core/bvh/sphereTree.ts');
+  private readonly code = new CodePanel(sphereText, sphereTreeSource);
   private readonly state = new StatePanel(t('Sphere tree vs AABB tree, this ray', 'Дерево сфер и дерево AABB, этот луч'));
   private readonly boxesView: Canvas2D;
   private readonly spheresView: Canvas2D;

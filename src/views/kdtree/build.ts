@@ -5,11 +5,11 @@
  * 'binned') with the leaf cost as a line and the minimum marked: a split is
  * made only where the curve dips below the line.
  */
-import centreSource from '../../core/kdtree/buildCentre.ts?raw';
-import medianSource from '../../core/kdtree/buildMedian.ts?raw';
-import sahSource from '../../core/kdtree/buildSah.ts?raw';
-import binnedSource from '../../core/kdtree/buildBinned.ts?raw';
-import { KdScene2, type KdBuildEvent, type KdStrategy } from '../../core/kdtree';
+import centreText from '../../core/kdtree/buildCentre.ts?raw';
+import medianText from '../../core/kdtree/buildMedian.ts?raw';
+import sahText from '../../core/kdtree/buildSah.ts?raw';
+import binnedText from '../../core/kdtree/buildBinned.ts?raw';
+import { KdScene2, kdBuildBinnedSource, kdBuildCentreSource, kdBuildMedianSource, kdBuildSahSource, type KdBuildEvent, type KdStrategy } from '../../core/kdtree';
 import { record } from '../../core/trace';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
@@ -24,10 +24,10 @@ import { scene2, type Scene2, type Scene2Name } from './scenes';
 import { drawPrimitives } from './draw2d';
 
 const SOURCES: Record<string, [string, string]> = {
-  centre: [centreSource, 'src/core/kdtree/buildCentre.ts'],
-  median: [medianSource, 'src/core/kdtree/buildMedian.ts'],
-  sah: [sahSource, 'src/core/kdtree/buildSah.ts'],
-  binned: [binnedSource, 'src/core/kdtree/buildBinned.ts'],
+  centre: [centreText, kdBuildCentreSource],
+  median: [medianText, kdBuildMedianSource],
+  sah: [sahText, kdBuildSahSource],
+  binned: [binnedText, kdBuildBinnedSource],
 };
 
 export const kdBuildWidget = defineWidget({

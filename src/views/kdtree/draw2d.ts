@@ -1,7 +1,10 @@
 /** 2D drawing of kd-trees and their scenes, shared by the traversal, build and comparison widgets. */
 export { drawRay, rayDrag } from '../base/ray2d';
 import type { Canvas2D } from '../base/canvas2d';
+import type { KdTraversalEvent } from '../../core/kdtree';
 import type { Box2, Segment2 } from '../../core/scenes/scenes2d';
+import type { Ray } from '../../core/types';
+import { drawRay } from '../base/ray2d';
 import { depthColor, type KdViewNode } from './model';
 
 export function drawPrimitives(g: CanvasRenderingContext2D, v: Canvas2D, scene: { boxes?: Box2[]; segments?: Segment2[] }, highlight: Set<number>, hit: number): void {
@@ -53,3 +56,28 @@ export function drawRoot(g: CanvasRenderingContext2D, v: Canvas2D, root: KdViewN
   fillCell(g, v, root, 'rgba(255,255,255,0.02)', '#56627a');
 }
 
+
+/**
+ * The traversal at event `e` (null: before the first): leaves visited so far tinted, stacked cells and the current
+ * one outlined, the splits (bright where visited), the primitives tested and hit, the ray with tNear / tSplit / tFar.
+ */
+export function drawKdTraversal2d(
+  g: CanvasRenderingContext2D, v: Canvas2D, nodes: KdViewNode[], scene: { boxes?: Box2[]; segments?: Segment2[] }, ray: Ray,
+  visited: Set<number>, e: KdTraversalEvent | null,
+): void {
+  drawRoot(g, v, nodes[0]);
+  for (const id of visited) if (nodes[id]?.leaf) fillCell(g, v, nodes[id], 'rgba(95, 179, 255, 0.10)');
+  for (const id of e?.stackNodes ?? []) fillCell(g, v, nodes[id], 'rgba(255, 180, 84, 0.10)', 'rgba(255, 180, 84, 0.6)');
+  if (e) fillCell(g, v, nodes[e.node], 'rgba(255, 180, 84, 0.22)', '#ffb454');
+  drawSplits(g, v, nodes, undefined, 0.35);
+  drawSplits(g, v, nodes, visited, 1);
+  const tested = new Set<number>(e?.step === 'leaf-test' ? e.primitives ?? [] : []);
+  drawPrimitives(g, v, scene, tested, e && (e.step === 'hit' || e.step === 'leaf-test') ? e.hitPrimitive : -1);
+  const marks = e ? [
+    { t: e.tNear, label: 'tNear', color: '#89ddff' },
+    { t: e.tSplit, label: 'tSplit', color: '#ffb454' },
+    { t: e.tFar, label: 'tFar', color: '#c792ea' },
+  ] : [];
+  const len = Math.hypot(ray.direction[0], ray.direction[1]) || 1;
+  drawRay(g, v, ray, 3 / len, marks);
+}

@@ -4,9 +4,9 @@
  * a choice: median, SAH or VVH (the voxel volume heuristic tunes the tree for
  * balls of radius R instead of rays).
  */
-import knnSource from '../../core/kdtree/knn.ts?raw';
-import radiusSource from '../../core/kdtree/radius.ts?raw';
-import { buildKdPointTree, kNearest, radiusSearch, type KdKnnEvent, type KdPointTree, type KdRadiusEvent, type KdStrategy } from '../../core/kdtree';
+import knnText from '../../core/kdtree/knn.ts?raw';
+import radiusText from '../../core/kdtree/radius.ts?raw';
+import { buildKdPointTree, kdKnnSource, kdRadiusSource, kNearest, radiusSearch, type KdKnnEvent, type KdPointTree, type KdRadiusEvent, type KdStrategy } from '../../core/kdtree';
 import { clusteredPoints2 } from '../../core/scenes/scenes2d';
 import { record } from '../../core/trace';
 import { Cursor } from '../base/cursor';
@@ -62,7 +62,7 @@ class KdPhotonsWidget implements Widget {
     const radius = v.mode === 'radius' ? v.r : undefined;
     this.tree = buildKdPointTree(this.points, { strategy: v.strategy as KdStrategy, ...(radius ? { radius } : {}) });
     this.nodes = decodeKdTree(this.tree.tree);
-    this.code = v.mode === 'knn' ? new CodePanel(knnSource, 'src/core/kdtree/knn.ts') : new CodePanel(radiusSource, 'src/core/kdtree/radius.ts');
+    this.code = v.mode === 'knn' ? new CodePanel(knnText, kdKnnSource) : new CodePanel(radiusText, kdRadiusSource);
     const root = this.nodes[0].cell;
     this.view = new Canvas2D({ world: { minX: root.min[0] - 0.02, minY: root.min[1] - 0.02, maxX: root.max[0] + 0.02, maxY: root.max[1] + 0.02 }, yUp: true, label: t('Photons, the tree and the query', 'Фотоны, дерево и запрос'), height: 440 });
     this.view.draw = (g, view) => this.draw(g, view);

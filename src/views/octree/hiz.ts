@@ -8,8 +8,8 @@
  * the exact image of the conservative 'farthest' rule.
  */
 import * as THREE from 'three';
-import hizSource from '../../core/octree/hiz.ts?raw';
-import { Octree, octreeLeafCount, type HiZEvent } from '../../core/octree';
+import hizText from '../../core/octree/hiz.ts?raw';
+import { Octree, hizSource, octreeLeafCount, type HiZEvent } from '../../core/octree';
 import { checkHierarchicalZ, type HiZCheck } from '../../core/octree/hizCheck';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
@@ -50,7 +50,7 @@ class HiZWidget implements Widget {
   readonly element: HTMLElement;
   private readonly cursor = new Cursor();
   private readonly stepper: Stepper;
-  private readonly code = new CodePanel(hizSource, 'src/core/octree/hiz.ts');
+  private readonly code = new CodePanel(hizText, hizSource);
   private readonly state = new StatePanel(t('Counts so far', 'Счёт на этом шаге'));
   private view: Canvas2D | null = null;
   private view3d: ThreeView | null = null;

@@ -9,6 +9,13 @@ import { el } from '../base/dom';
 
 hljs.registerLanguage('typescript', typescript);
 
+/**
+ * A file a code panel shows: its path, which is core's `*Source` constant (so the
+ * name is written once, beside the code), and its text, the same file imported
+ * with Vite's `?raw`: `{ path: bihTraverseSource, text: traverseText }`.
+ */
+export interface SourceFile { path: string; text: string }
+
 /** Line numbers (0-based) of every `// @step name` marker in a source text. */
 export function stepLines(source: string): Map<string, number> {
   const lines = new Map<string, number>();

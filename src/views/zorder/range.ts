@@ -4,8 +4,8 @@
  * reported, a code outside makes BIGMIN jump to the next code that can be
  * inside. The Z-region [zMin, zMax] of the rectangle is shaded.
  */
-import zrangeSource from '../../core/zorder/zrange.ts?raw';
-import { mortonDecode2, mortonEncode2, zRangeSearch, zSortPoints, type ZRangeEvent, type ZSortedPoints } from '../../core/zorder';
+import zrangeText from '../../core/zorder/zrange.ts?raw';
+import { mortonDecode2, mortonEncode2, zRangeSearch, zRangeSource, zSortPoints, type ZRangeEvent, type ZSortedPoints } from '../../core/zorder';
 import { mulberry32 } from '../../core/random';
 import { record } from '../../core/trace';
 import { Cursor } from '../base/cursor';
@@ -44,7 +44,7 @@ class RangeWidget implements Widget {
   readonly element: HTMLElement;
   private readonly cursor = new Cursor();
   private readonly stepper: Stepper;
-  private readonly code = new CodePanel(zrangeSource, 'src/core/zorder/zrange.ts');
+  private readonly code = new CodePanel(zrangeText, zRangeSource);
   private readonly state = new StatePanel(t('Scan', 'Просмотр'));
   private readonly view: Canvas2D;
   private readonly points: [number, number][];

@@ -6,9 +6,9 @@
  * `// @step` line lit.
  */
 import * as THREE from 'three';
-import mortonSource from '../../core/zorder/morton.ts?raw';
+import mortonText from '../../core/zorder/morton.ts?raw';
 import {
-  mortonDecode2, mortonDecode3, mortonEncode2Loop, mortonEncode2Table, mortonEncode3Loop,
+  mortonDecode2, mortonDecode3, mortonEncode2Loop, mortonEncode2Table, mortonEncode3Loop, mortonSource,
   type MortonBitEvent, type MortonBit3Event, type MortonTableEvent,
 } from '../../core/zorder';
 import { record } from '../../core/trace';
@@ -50,7 +50,7 @@ class RiddleWidget implements Widget {
   readonly element: HTMLElement;
   private readonly cursor = new Cursor();
   private readonly stepper: Stepper;
-  private readonly code = new CodePanel(mortonSource, 'src/core/zorder/morton.ts');
+  private readonly code = new CodePanel(mortonText, mortonSource);
   private readonly state = new StatePanel(t('State', 'Состояние'));
   private readonly bitsBox = el('div', { class: 'bits', 'data-testid': 'riddle-bits' });
   private readonly picture2d: Canvas2D | null = null;

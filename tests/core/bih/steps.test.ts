@@ -1,13 +1,9 @@
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { BIH_BUILD_STEPS, bihBuildSource, buildBih } from '../../../src/core/bih/build';
 import { BIH_TRAVERSE_STEPS, bihTraverseSource } from '../../../src/core/bih/traverse';
 import { Bih2 } from '../../../src/core/bih/bih';
 import { record } from '../../../src/core/trace';
-
-function markers(path: string): string[] {
-  return [...readFileSync(path, 'utf8').matchAll(/\/\/ @step ([a-z-]+)/g)].map((m) => m[1]);
-}
+import { fileStepMarkers as markers } from '../../helpers/steps';
 
 describe('every step name appears exactly once as a // @step marker in its source', () => {
   it(bihBuildSource, () => {

@@ -1,4 +1,3 @@
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { BSP_BUILD_STEPS, bspBuildSource, buildBsp } from '../../../src/core/bsp/build';
 import { BSP_TRAVERSE_STEPS, bspTraverseSource, traverseFromEye } from '../../../src/core/bsp/traverse';
@@ -6,10 +5,7 @@ import { BSP_CULL_STEPS, bspCullSource, cullBsp, viewCone2 } from '../../../src/
 import { BSP_RAYCAST_STEPS, bspRaycastSource, raycastBsp } from '../../../src/core/bsp/raycast';
 import { bspScene } from '../../../src/core/bsp/scenes';
 import { record } from '../../../src/core/trace';
-
-function markers(path: string): string[] {
-  return [...readFileSync(path, 'utf8').matchAll(/\/\/ @step ([a-z-]+)/g)].map((m) => m[1]);
-}
+import { fileStepMarkers as markers } from '../../helpers/steps';
 
 describe('every step name appears exactly once as a // @step marker in its source', () => {
   const tree = buildBsp(bspScene('lecture'), { splitter: 'first' });

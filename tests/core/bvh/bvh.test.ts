@@ -4,8 +4,8 @@
  * culling and of the builds, and every step's `// @step` marker.
  */
 import { describe, expect, it } from 'vitest';
-import { readFileSync } from 'node:fs';
 import { record } from '../../../src/core/trace';
+import { fileStepMarkers } from '../../helpers/steps';
 import type { Ray, TriangleMesh } from '../../../src/core/types';
 import { BVH } from '../../../src/core/bvh/bvh';
 import { BVH_BUILD_STEPS, bvhBuildSource, type BvhBuildEvent, type BvhBuilder } from '../../../src/core/bvh/build';
@@ -277,8 +277,7 @@ describe('@step markers: each step of each traced algorithm appears exactly once
   ];
   for (const [file, steps] of files) {
     it(file, () => {
-      const text = readFileSync(file, 'utf8');
-      const marked = [...text.matchAll(/\/\/ @step ([\w-]+)/g)].map((m) => m[1]);
+      const marked = fileStepMarkers(file);
       expect([...marked].sort()).toEqual([...steps].sort());
     });
   }

@@ -7,7 +7,7 @@ import { record } from '../../../src/core/trace';
 import { accelerators } from '../../../src/core/accelerators';
 import { mergeMeshes, randomSoup } from '../../../src/core/scenes/soup';
 import type { Ray, TriangleMesh } from '../../../src/core/types';
-import { stepMarkerCounts } from './stepMarkers';
+import { fileStepMarkerCounts as stepMarkerCounts } from '../../helpers/steps';
 
 /** A large triangle in the plane z = 0.5 across the whole box, plus a small one near the far end. */
 function scene(): TriangleMesh {

@@ -1,5 +1,4 @@
 import { describe, expect, it } from 'vitest';
-import { readFileSync } from 'node:fs';
 import { record } from '../../../src/core/trace';
 import {
   KD_BUILD_STEPS, KD_KNN_STEPS, KD_RADIUS_STEPS, KD_STRATEGIES, KD_TRAVERSE_STEPS, KdTreeAccelerator, buildKdPointTree,
@@ -8,15 +7,7 @@ import {
 } from '../../../src/core/kdtree';
 import { randomSoup } from '../../../src/core/scenes/soup';
 import { randomPoints2 } from '../../../src/core/scenes/scenes2d';
-
-function markerCount(file: string, step: string): number {
-  const text = readFileSync(file, 'utf8');
-  return [...text.matchAll(/\/\/ @step ([\w-]+)/g)].filter((m) => m[1] === step).length;
-}
-
-function allMarkers(file: string): string[] {
-  return [...readFileSync(file, 'utf8').matchAll(/\/\/ @step ([\w-]+)/g)].map((m) => m[1]);
-}
+import { fileStepMarkerCounts, fileStepMarkers } from '../../helpers/steps';
 
 describe('kd-tree @step markers', () => {
   const algorithms: [string, readonly string[]][] = [
@@ -25,8 +16,9 @@ describe('kd-tree @step markers', () => {
   ];
   for (const [file, steps] of algorithms) {
     it(`${file}: each step has exactly one marker, and no other marker exists`, () => {
-      for (const step of steps) expect(markerCount(file, step), step).toBe(1);
-      for (const m of allMarkers(file)) expect(steps).toContain(m);
+      const counts = fileStepMarkerCounts(file);
+      for (const step of steps) expect(counts.get(step) ?? 0, step).toBe(1);
+      for (const m of fileStepMarkers(file)) expect(steps).toContain(m);
     });
   }
 

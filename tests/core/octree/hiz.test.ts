@@ -5,7 +5,7 @@ import { buildOctree } from '../../../src/core/octree/build';
 import { mergeMeshes, randomSoup, transformMesh } from '../../../src/core/scenes/soup';
 import { record } from '../../../src/core/trace';
 import type { TriangleMesh, Vec3 } from '../../../src/core/types';
-import { stepMarkerCounts } from '../grid/stepMarkers';
+import { fileStepMarkerCounts as stepMarkerCounts } from '../../helpers/steps';
 
 function viewProjection(eye: Vec3, target: Vec3): number[] {
   const camera = new PerspectiveCamera(50, 1, 0.1, 50);

@@ -7,7 +7,7 @@ import {
 import { randomSegments2, type Segment2 } from '../../../src/core/scenes/scenes2d';
 import { record } from '../../../src/core/trace';
 import { mulberry32 } from '../../../src/core/random';
-import { stepMarkerCounts } from '../grid/stepMarkers';
+import { fileStepMarkerCounts as stepMarkerCounts } from '../../helpers/steps';
 
 /** The squares (min, size) a ray crosses for a positive length, sorted by entry: independent slab tests. */
 function crossed(squares: { id: number; min: [number, number]; size: number }[], ray: Ray2): number[] {

@@ -9,7 +9,7 @@ import { record } from '../../../src/core/trace';
 import { mulberry32 } from '../../../src/core/random';
 import { randomSoup } from '../../../src/core/scenes/soup';
 import type { Ray, TriangleMesh, Vec3 } from '../../../src/core/types';
-import { stepMarkerCounts } from '../grid/stepMarkers';
+import { fileStepMarkerCounts as stepMarkerCounts } from '../../helpers/steps';
 
 /** Eight tiny triangles, one near each corner of [0, 8]^3: the root splits once, each child holds one. */
 function corners(): TriangleMesh {

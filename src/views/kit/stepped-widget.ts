@@ -1,0 +1,250 @@
+/**
+ * The stepped widget: the machinery every traversal widget shares, so that the
+ * widget itself says only what it shows. This class owns the cursor over the
+ * recorded timeline and the stepper under the picture, the code panels and the
+ * state panel, the picture (a 2D canvas whose ray is dragged, or a 3D view whose
+ * ray is aimed by a click), the parameter controls (a change rebuilds the
+ * structure or records the walk again), the link state and the teardown.
+ *
+ * A traversal widget extends it and declares
+ *   build(sceneChanged)  the structure from its parameters; returns the ray to walk
+ *   record(ray)          the walk recorded as events (or several walks in lockstep)
+ *   frame(index)         what the panels say at a position: caption, lit steps, state rows
+ *   draw2d(g, view)      the picture at the cursor in 2D
+ *   build3d(group)       the structure's 3D objects (once a build); returns the box to frame
+ *   draw3d(group)        the objects of the step at the cursor in 3D
+ * and lays its parts out with mount(lead, controls, ...body). docs/widgets.md
+ * walks through one.
+ *
+ * Ready: the root's data-ready is false while a walk is recorded and until every
+ * picture has drawn the new step (base/ready.ts), then true; tests wait for it.
+ */
+import * as THREE from 'three';
+import type { AABB, Ray } from '../../core/types';
+import { Canvas2D, type WorldRect } from '../base/canvas2d';
+import { Cursor } from '../base/cursor';
+import { el, selectField } from '../base/dom';
+import { t } from '../base/i18n';
+import { rayDrag } from '../base/ray2d';
+import { rayFromLink, type RayLinkValues } from '../base/ray-link';
+import { markBusy } from '../base/ready';
+import { ThreeView } from '../base/three-view';
+import { CodePanel, type SourceFile } from '../panels/code-panel';
+import { StatePanel, type StateRow } from '../panels/state-panel';
+import { Stepper } from '../panels/stepper';
+import type { Widget, WidgetContext } from '../widget';
+
+/** The parameters every traversal widget has: the ray of its link and the step. */
+export type SteppedValues = RayLinkValues & { step: number };
+
+/** A picture's frame: a 2D canvas's world, label and height, or a 3D view's label and height. */
+export interface Picture2D { world: WorldRect; label: string; height: number }
+export interface Picture3D { label: string; height: number }
+
+export interface SteppedOptions {
+  /** The registered name: the root's class and data-widget. */
+  name: string;
+  /** The code panels, in the order of Frame.steps. */
+  sources: SourceFile[];
+  /** data-testid of the line under the controls where a bad parameter or a failed build says why. */
+  errorId?: string;
+  /** The 2D canvas; left out by a widget that makes its own canvases (canvas2d()). */
+  view2d?: Picture2D;
+  view3d: Picture3D;
+  /** A parameter change that keeps the scene keeps the step too (rebuild(false)); otherwise it goes back to 0. */
+  keepStep?: boolean;
+}
+
+/** What the panels show at a position of the timeline. */
+export interface Frame {
+  /** The sentence under the stepper. */
+  caption: string;
+  /** The step each code panel lights (null: none); left out, the panels keep theirs. */
+  steps?: (string | null)[];
+  /** The state panel's rows; left out, the panel is not used. */
+  rows?: StateRow[];
+}
+
+/** The event at a position of one walk: null at 0 (before the first), else event index - 1. */
+export function eventAt<E>(events: readonly E[], index: number): E | null {
+  return index === 0 ? null : events[Math.min(index, events.length) - 1] ?? null;
+}
+
+export abstract class SteppedWidget<V extends SteppedValues, R extends { length: number }> implements Widget {
+  readonly element: HTMLElement;
+  protected readonly is3d: boolean;
+  protected readonly cursor = new Cursor();
+  protected readonly stepper: Stepper;
+  protected readonly code: CodePanel[];
+  protected readonly state = new StatePanel(t('State', 'Состояние'));
+  protected readonly lead = el('p', { class: 'widget-lead' });
+  protected readonly error: HTMLElement;
+  protected readonly view2d: Canvas2D | null = null;
+  protected readonly view3d: ThreeView | null = null;
+  /** The 3D objects of the structure (made again with it) and of the current step (made again every step). */
+  protected readonly structure3d = new THREE.Group();
+  protected readonly step3d = new THREE.Group();
+  protected ray: Ray = { origin: [0, 0, 0], direction: [1, 0, 0] };
+  private readonly canvases = new Set<Canvas2D>();
+
+  /** `recording` is the timeline before the first recording (an empty walk). */
+  constructor(protected readonly v: V, protected readonly ctx: WidgetContext, private readonly options: SteppedOptions,
+    protected recording: R) {
+    this.is3d = ctx.view === '3d';
+    this.element = el('div', { class: `widget ${options.name}`, 'data-widget': options.name });
+    if (ctx.keyboard === 'focus') this.element.tabIndex = 0;
+    this.error = el('p', { class: 'field-error', role: 'alert', 'data-testid': options.errorId });
+    this.code = options.sources.map((file) => new CodePanel(file.text, file.path));
+    if (this.is3d) {
+      this.view3d = new ThreeView(options.view3d.label, options.view3d.height);
+      this.view3d.scene.add(this.structure3d, this.step3d);
+      this.view3d.renderer.domElement.addEventListener('click', (event) => this.aim(this.view3d!.rayThroughPixel(event)));
+    } else if (options.view2d) {
+      this.view2d = this.canvas2d(options.view2d, (g, view) => this.draw2d?.(g, view));
+      if (this.hover) this.view2d.hover = (x, y) => this.hover!(x, y);
+    }
+    this.stepper = new Stepper(this.cursor, { keyboard: ctx.keyboard });
+  }
+
+  // What a traversal widget declares.
+  protected abstract build(sceneChanged: boolean): Ray;
+  protected abstract record(ray: Ray): R;
+  protected abstract frame(index: number): Frame;
+  protected draw2d?(g: CanvasRenderingContext2D, view: Canvas2D): void;
+  protected hover?(x: number, y: number): string | null;
+  protected build3d?(group: THREE.Group): AABB;
+  protected draw3d?(group: THREE.Group): void;
+
+  /** The picture of the view the page asked for (the 3D view, or the 2D canvas). */
+  protected get picture(): HTMLElement {
+    return (this.view3d?.element ?? this.view2d?.element)!;
+  }
+
+  /** Fills the root (lead sentence, controls with the error line, the widget's parts), then builds, records and seeks the link's step. */
+  protected mount(lead: string, controls: (HTMLElement | null)[], ...body: HTMLElement[]): void {
+    this.lead.textContent = lead;
+    this.element.append(this.lead, el('div', { class: 'operand-row' }, ...controls, this.error), ...body);
+    this.cursor.onChange(() => this.show());
+    this.rebuild(false);
+    this.cursor.seek(this.v.step);
+  }
+
+  dispose(): void {
+    this.cursor.dispose();
+    this.stepper.dispose();
+    for (const canvas of this.canvases) canvas.dispose();
+    this.view3d?.dispose();
+  }
+
+  /** The link's ray when it gives one, otherwise `fallback`. */
+  protected linkRay(fallback: Ray): Ray {
+    return rayFromLink(this.v, this.is3d, fallback);
+  }
+
+  /** Builds the structure again; on success records the walk (at step 0, or the same step if options.keepStep and the scene stays). */
+  protected rebuild(sceneChanged: boolean): void {
+    try {
+      this.ray = this.build(sceneChanged);
+      if (this.view3d && this.build3d) this.rebuild3d();
+    } catch (error) {
+      this.error.textContent = (error as Error).message;
+      return;
+    }
+    this.error.textContent = '';
+    this.rerecord(sceneChanged || !this.options.keepStep ? 0 : this.cursor.index);
+  }
+
+  /** Records the walk of the current ray again; a ray that cannot be walked keeps the last good timeline. */
+  protected rerecord(step: number): void {
+    markBusy(this.element, true);
+    try {
+      this.recording = this.record(this.ray);
+      this.error.textContent = '';
+    } catch (error) {
+      this.error.textContent = (error as Error).message;
+      return;
+    } finally {
+      markBusy(this.element, false);
+    }
+    this.cursor.reset(this.recording.length, step);
+    this.show();
+  }
+
+  /** Shows the position of the cursor: panels, pictures, and the link. */
+  protected show(): void {
+    const frame = this.frame(this.cursor.index);
+    frame.steps?.forEach((step, i) => this.code[i].show(step));
+    this.stepper.caption(frame.caption);
+    if (frame.rows) this.state.show(frame.rows);
+    for (const canvas of this.canvases) canvas.requestDraw();
+    if (this.view3d && this.draw3d) {
+      this.view3d.clearGroup(this.step3d);
+      this.draw3d(this.step3d);
+      this.view3d.requestRender();
+    }
+    const [ox, oy, oz] = this.ray.origin, [dx, dy, dz] = this.ray.direction;
+    const values = this.v as unknown as Record<string, string | number | boolean>;
+    this.ctx.onState?.({ ...values, ox, oy, oz, dx, dy, dz, step: this.cursor.index });
+  }
+
+  /** Makes the structure's 3D objects again and frames them (a build, or a change of what is shown of it). */
+  protected rebuild3d(): void {
+    const view = this.view3d!;
+    view.clearGroup(this.structure3d);
+    const { min, max } = this.build3d!(this.structure3d);
+    view.frameBox(new THREE.Vector3(...min), new THREE.Vector3(...max));
+  }
+
+  /** A new ray (dragged in 2D, aimed in 3D): the walk is recorded again and shown at its end. */
+  protected aim(ray: Ray): void {
+    this.ray = ray;
+    this.rerecord(Number.MAX_SAFE_INTEGER);
+  }
+
+  /** A 2D canvas drawn on every step, whose ray is dragged by its origin and direction handles. */
+  protected canvas2d(picture: Picture2D, draw: (g: CanvasRenderingContext2D, view: Canvas2D) => void): Canvas2D {
+    const view = new Canvas2D({ world: picture.world, yUp: true, label: picture.label, height: picture.height });
+    view.draw = draw;
+    view.drag = rayDrag(view, () => this.ray, (ray) => this.aim(ray));
+    this.canvases.add(view);
+    return view;
+  }
+
+  /** Frees a canvas made by canvas2d() (a widget that lays itself out again). */
+  protected dropCanvas(view: Canvas2D): void {
+    this.canvases.delete(view);
+    view.dispose();
+  }
+
+  /** A drop-down for parameter `key`: a choice rebuilds the structure (sceneChanged: a new scene, so the default ray). */
+  protected select(key: keyof V & string, label: string, values: readonly string[], testId: string, sceneChanged = true): HTMLElement {
+    return selectField(label, values, String(this.v[key]), (value) => {
+      (this.v as Record<string, unknown>)[key] = value;
+      this.rebuild(sceneChanged);
+    }, testId);
+  }
+
+  /**
+   * A whole-number field for parameter `key`: a value in [min, max] rebuilds the structure, anything else
+   * leaves it and says why (`invalid(text)`, the sentence under the controls).
+   */
+  protected wholeNumber(key: keyof V & string, o: {
+    label: string; aria?: string; min: number; max: number; testId: string; invalid: (text: string) => string;
+    sceneChanged: boolean; step?: boolean; width?: string;
+  }): HTMLElement {
+    const input = el('input', {
+      type: 'number', min: o.min, max: o.max, step: o.step ? 1 : undefined, value: Number(this.v[key]),
+      'aria-label': o.aria ?? o.label, 'data-testid': o.testId, style: o.width ? `width: ${o.width}` : undefined,
+    });
+    input.addEventListener('change', () => {
+      const x = Number(input.value);
+      if (!Number.isInteger(x) || x < o.min || x > o.max) {
+        this.error.textContent = o.invalid(input.value);
+        return;
+      }
+      (this.v as Record<string, unknown>)[key] = x;
+      this.rebuild(o.sceneChanged);
+    });
+    return el('label', { class: 'operand' }, el('span', {}, o.label), input);
+  }
+}
