@@ -6,7 +6,7 @@
  */
 import type { AABB, TriangleMesh, Vec3 } from '../../core/types';
 import type { Camera } from '../../core/measure/rays';
-import type { LabRow, MeasureSettings } from '../../core/measure/measure';
+import type { LabRow, LabScene, MeasureSettings } from '../../core/measure/measure';
 import type { LabConfig } from '../../core/measure/configs';
 import type { Tile } from '../../core/measure/frame';
 import type { LoadLimits, MeshFormat } from './loaders';
@@ -15,17 +15,7 @@ import type { LoadLimits, MeshFormat } from './loaders';
 export type SceneSource = { kind: 'bundled'; id: string } | { kind: 'mesh'; name: string; mesh: TriangleMesh };
 
 /** What the page learns of a prepared scene (the rays and the reference's answers stay in the worker). */
-export interface SceneInfo {
-  name: string;
-  triangles: number;
-  sceneBytes: number;
-  bounds: AABB;
-  closed: boolean;
-  camera: Camera;
-  light: Vec3;
-  width: number;
-  height: number;
-  hitFraction: number;
+export interface SceneInfo extends Pick<LabScene, 'name' | 'triangles' | 'sceneBytes' | 'bounds' | 'closed' | 'camera' | 'light' | 'width' | 'height' | 'hitFraction'> {
   primaryRays: number;
   shadowRays: number;
   randomRays: number;
