@@ -1,6 +1,8 @@
 /**
- * Builds the app and serves dist/ with `vite preview` on a free port for the
+ * Builds the app and serves it with `vite preview` on a free port for the
  * e2e tests; the URL reaches the tests through `inject('baseUrl')`.
+ * E2E_OUT_DIR builds somewhere other than dist/, so that two runs side by side
+ * do not overwrite each other's build.
  */
 import { build, preview } from 'vite';
 import type { TestProject } from 'vitest/node';
@@ -10,8 +12,9 @@ declare module 'vitest' {
 }
 
 export default async function setup(project: TestProject) {
-  await build({ logLevel: 'warn' });
-  const server = await preview({ preview: { port: 0, host: '127.0.0.1', strictPort: false }, logLevel: 'warn' });
+  const outDir = process.env.E2E_OUT_DIR ?? 'dist';
+  await build({ logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+  const server = await preview({ build: { outDir }, preview: { port: 0, host: '127.0.0.1', strictPort: false }, logLevel: 'warn' });
   const address = server.httpServer.address();
   if (!address || typeof address === 'string') throw new Error('vite preview did not start');
   project.provide('baseUrl', `http://127.0.0.1:${address.port}/`);
