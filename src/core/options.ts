@@ -18,10 +18,14 @@
 import { describe } from './errors';
 
 interface SpecBase {
-  /** What the option means, in one line (English; the UI has its own strings table). */
+  /** What the option means, in one line, in English (docs/options.md, the lab's tooltips). */
   doc: string;
+  /** The same in Russian: the lab shows it in RU mode (tests/core/options.test.ts checks every option has one). */
+  docRu: string;
   /** How the default reads in docs and pickers: how a scene-dependent default is computed (pbrt's depth rule), or a unit. */
   defaultText?: string;
+  /** defaultText in Russian; required wherever defaultText is given (checked by the same test). */
+  defaultTextRu?: string;
 }
 
 export interface EnumSpec extends SpecBase {
@@ -36,6 +40,8 @@ export interface IntegerSpec extends SpecBase {
   max: number;
   /** undefined: the builder picks it from the scene (see defaultText). */
   default: number | undefined;
+  /** Only these integers of [min, max] are allowed (the BVH's width: 2 or 4). */
+  values?: readonly number[];
 }
 
 export interface NumberSpec extends SpecBase {
@@ -57,6 +63,7 @@ export interface AliasSpec {
   /** The option this name stands for. */
   of: string;
   doc: string;
+  docRu: string;
 }
 
 export type OptionSpec = EnumSpec | IntegerSpec | NumberSpec | BooleanSpec;
@@ -123,6 +130,9 @@ function checkValue(structure: string, name: string, spec: OptionSpec, value: un
       if (!Number.isInteger(value) || value < spec.min || value > spec.max) {
         throw new RangeError(`${arg} of the ${structure} must be an integer from ${spec.min} to ${spec.max}, got ${describe(value)}`);
       }
+      if (spec.values && !spec.values.includes(value)) {
+        throw new RangeError(`${arg} of the ${structure} must be ${spec.values.join(' or ')}, got ${describe(value)}`);
+      }
       return value;
     case 'number': {
       if (typeof value !== 'number') throw new TypeError(`${arg} of the ${structure} must be a number, got ${describe(value)}`);
@@ -174,6 +184,7 @@ export function schemaRows(schema: OptionSchema): { name: string; type: string; 
     const def = spec.defaultText ?? (spec.default === undefined ? 'from the scene' : typeof spec.default === 'string' ? `'${spec.default}'` : String(spec.default));
     const range = spec.type === 'enum' ? spec.values.map((v) => `'${v}'`).join(' \\| ')
       : spec.type === 'boolean' ? 'true \\| false'
+        : spec.type === 'integer' && spec.values ? spec.values.join(' \\| ')
         : `${spec.type === 'number' && spec.minExclusive ? '(' : '['}${spec.min} .. ${spec.max}]`;
     return { name, type: spec.type, default: def, range, doc: spec.doc };
   });
@@ -185,18 +196,21 @@ export const DEFAULT_MAX_BYTES = 256 * 1024 * 1024;
 
 /** The `maxBytes` option as every structure declares it. */
 export const MAX_BYTES_SPEC: NumberSpec = {
-  type: 'number', min: 0, minExclusive: true, max: Infinity, default: DEFAULT_MAX_BYTES, defaultText: '256 MiB',
+  type: 'number', min: 0, minExclusive: true, max: Infinity, default: DEFAULT_MAX_BYTES, defaultText: '256 MiB', defaultTextRu: '256 МиБ',
   doc: 'the build budget in bytes: everything the build allocates (the structure, its queues and temporaries); past it the build stops with a RangeError',
+  docRu: 'бюджет построения в байтах: всё, что выделяет построение (сама структура, её очереди и временные массивы); сверх него построение останавливается с RangeError',
 };
 
 /** The `precision` option of the structures that store boxes or planes. */
 export const PRECISION_SPEC: EnumSpec = {
   type: 'enum', values: ['float32', 'float64'], default: 'float32',
   doc: "storage of node bounds or planes: 'float32' (half the memory, rounded outwards) or 'float64'",
+  docRu: "хранение границ узлов или плоскостей: 'float32' (вдвое меньше памяти, округление наружу) или 'float64'",
 };
 
 /** The `triangleTest` option of every structure: the trade of exactness against speed that the lab measures. */
 export const TRIANGLE_TEST_SPEC: EnumSpec = {
   type: 'enum', values: ['watertight', 'fast'], default: 'watertight',
   doc: "the ray/triangle test: 'watertight' (Woop, Benthin, Wald 2013: a ray through a shared edge never slips between two triangles) or 'fast' (Möller & Trumbore 1997: cheaper, but rays through edges can pass through a closed mesh)",
+  docRu: "тест луча с треугольником: 'watertight' (Woop, Benthin, Wald 2013: луч через общее ребро никогда не проскочит между двумя треугольниками) или 'fast' (Möller & Trumbore 1997: дешевле, но лучи через рёбра могут пройти сквозь замкнутую сетку)",
 };

@@ -30,7 +30,9 @@ export const VOXEL_WALK_SCHEMA = {
   maxCells: {
     type: 'integer', min: 1, max: 1 << 26, default: undefined,
     defaultText: 'nx + ny + nz (the most cells a ray crosses), at most 2^20',
+    defaultTextRu: 'nx + ny + nz (больше всего ячеек, которые пересекает луч), не более 2^20',
     doc: 'stop with a RangeError past this many cells, before the list fills memory',
+    docRu: 'остановиться с RangeError после стольких ячеек, пока список не заполнил память',
   },
 } as const satisfies OptionSchema;
 

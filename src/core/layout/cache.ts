@@ -27,9 +27,9 @@ import { resolveOptions, type OptionSchema } from '../options';
 import { describe } from '../errors';
 
 export const CACHE_SCHEMA = {
-  sizeBytes: { type: 'integer', min: 1, max: 2 ** 31, default: 32 * 1024, doc: 'capacity in bytes; a multiple of lineBytes x ways (that many bytes make one set)' },
-  lineBytes: { type: 'integer', min: 1, max: 4096, default: 64, doc: 'bytes a line (the unit memory moves in): a power of two, 64 on today\'s x86 and ARM cores' },
-  ways: { type: 'integer', min: 1, max: 4096, default: 8, doc: 'lines a set (associativity): 1 is direct-mapped, sizeBytes / lineBytes is fully associative' },
+  sizeBytes: { type: 'integer', min: 1, max: 2 ** 31, default: 32 * 1024, doc: 'capacity in bytes; a multiple of lineBytes x ways (that many bytes make one set)', docRu: "ёмкость в байтах; кратна lineBytes x ways (столько байт составляют один набор)" },
+  lineBytes: { type: 'integer', min: 1, max: 4096, default: 64, doc: 'bytes a line (the unit memory moves in): a power of two, 64 on today\'s x86 and ARM cores', docRu: "байт в строке (единица, которой движется память): степень двойки, 64 на нынешних ядрах x86 и ARM" },
+  ways: { type: 'integer', min: 1, max: 4096, default: 8, doc: 'lines a set (associativity): 1 is direct-mapped, sizeBytes / lineBytes is fully associative', docRu: "строк в наборе (ассоциативность): 1 — прямое отображение, sizeBytes / lineBytes — полностью ассоциативный" },
 } as const satisfies OptionSchema;
 
 export interface CacheOptions {

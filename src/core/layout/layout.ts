@@ -67,9 +67,9 @@ export const LAYOUT_LINKS: Record<LayoutName, LinkStyle> = {
 };
 
 export const LAYOUT_SCHEMA = {
-  seed: { type: 'integer', min: 0, max: 2 ** 31 - 1, default: 1, doc: "pointer: the seed of the heap's shuffle (where each node object lands)" },
-  heapSpread: { type: 'integer', min: 1, max: 64, default: 2, doc: 'pointer: the heap is this many times the tree (the other chunks hold other objects)' },
-  treeletBytes: { type: 'integer', min: 8, max: 1 << 20, default: 64, doc: 'treelet: bytes a treelet, a power of two (one 64-byte cache line by default)' },
+  seed: { type: 'integer', min: 0, max: 2 ** 31 - 1, default: 1, doc: "pointer: the seed of the heap's shuffle (where each node object lands)", docRu: "pointer: зерно перемешивания кучи (куда попадает объект каждого узла)" },
+  heapSpread: { type: 'integer', min: 1, max: 64, default: 2, doc: 'pointer: the heap is this many times the tree (the other chunks hold other objects)', docRu: "pointer: куча во столько раз больше дерева (в остальных кусках лежат другие объекты)" },
+  treeletBytes: { type: 'integer', min: 8, max: 1 << 20, default: 64, doc: 'treelet: bytes a treelet, a power of two (one 64-byte cache line by default)', docRu: "treelet: байт в поддереве-блоке, степень двойки (по умолчанию одна 64-байтовая строка кэша)" },
 } as const satisfies OptionSchema;
 
 export interface LayoutOptions {

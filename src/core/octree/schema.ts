@@ -12,10 +12,12 @@ export const OCTREE_SCHEMA = {
   maxDepth: {
     type: 'integer', min: 0, max: MAX_OCTREE_DEPTH, default: 10,
     doc: 'the deepest level (the root is level 0): a node there stays a leaf however many triangles it holds',
+    docRu: "самый глубокий уровень (корень — уровень 0): узел на нём остаётся листом, сколько бы в нём ни было треугольников",
   },
   leafSize: {
     type: 'integer', min: 1, max: 2 ** 30, default: 8,
     doc: 'a node with at most this many triangles stays a leaf; a larger one is cut into eight, unless the cut separates nothing',
+    docRu: "узел не более чем со столькими треугольниками остаётся листом; больший режется на восемь, если разрез хоть что-то разделяет",
   },
   maxBytes: MAX_BYTES_SPEC,
   triangleTest: TRIANGLE_TEST_SPEC,
