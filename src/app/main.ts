@@ -1,6 +1,9 @@
 /**
  * The shell: reads the hash, mounts one page, and disposes it on the next
- * route change (freeing timers, listeners and WebGL contexts).
+ * route change (freeing timers, listeners and WebGL contexts). Only the home
+ * page is in the first chunk: every other page, the deck and the widgets a
+ * slide shows are loaded when opened (one chunk a page), so a 2D page never
+ * downloads three.js and the first picture comes sooner.
  */
 import 'katex/dist/katex.min.css';
 import 'highlight.js/styles/github-dark.css';
@@ -10,13 +13,18 @@ import { lang, onLangChange, setLang, t } from '../views/base/i18n';
 import { parseHash } from './router';
 import { homePage } from './pages/home';
 import { STRUCTURES } from './pages/structures';
-import { deckIndexPage, deckPage } from './lessons/deck';
-import { labPage } from './pages/lab';
+import { loadWidgets } from '../views/widget';
 import type { Page } from './pages/page';
 
 const app = document.getElementById('app')!;
 const noticeBox = document.getElementById('notices')!;
+// The first tab stop: past the dozen links of the bar straight to the page (a hash link would be a route).
+const skipLink = el('a', { class: 'skip-link', href: '#app', 'data-testid': 'skip-link' });
+skipLink.addEventListener('click', (event) => { event.preventDefault(); app.tabIndex = -1; app.focus(); });
+document.body.prepend(skipLink);
 let current: Page | null = null;
+/** Counts route changes: a page that finishes loading after the next change is thrown away. */
+let routeNumber = 0;
 
 function notice(text: string): void {
   const close = el('button', { type: 'button', 'aria-label': t('Dismiss', 'Закрыть') }, '×');
@@ -25,34 +33,48 @@ function notice(text: string): void {
   noticeBox.append(item);
 }
 
-function route(): void {
+async function route(): Promise<void> {
+  const mine = ++routeNumber;
   current?.dispose();
   current = null;
   noticeBox.replaceChildren();
   const { segments, params } = parseHash(window.location.hash);
-  try {
-    current = pageFor(segments, params);
-  } catch (error) {
-    // A page that cannot start says why and leaves the app usable.
-    console.warn(error);
-    notice(t(`This page could not open: ${(error as Error).message}`, `Страница не открылась: ${(error as Error).message}`));
-    current = homePage();
-  }
-  app.replaceChildren(current.element);
   renderNav(segments[0] ?? '');
+  // The old page goes at once; a page still loading says so (in its language).
+  app.replaceChildren(el('p', { class: 'page-loading', role: 'status' }, t('Loading…', 'Загрузка…')));
+  let page: Page;
+  try {
+    page = await pageFor(segments, params);
+  } catch (error) {
+    // A page that cannot start (or whose chunk cannot load) says why and leaves the app usable.
+    console.warn(error);
+    if (mine !== routeNumber) return;
+    notice(t(`This page could not open: ${(error as Error).message}`, `Страница не открылась: ${(error as Error).message}`));
+    page = homePage();
+  }
+  if (mine !== routeNumber) {
+    page.dispose();
+    return;
+  }
+  current = page;
+  app.replaceChildren(page.element);
   window.scrollTo(0, 0);
 }
 
-function pageFor(segments: string[], params: URLSearchParams): Page {
+async function pageFor(segments: string[], params: URLSearchParams): Promise<Page> {
   const [first, ...rest] = segments;
   if (first === undefined) return homePage();
-  if (first === 'lab') return labPage(params, notice);
+  if (first === 'lab') return (await import('./pages/lab')).labPage(params, notice);
   if (first === 'lessons') {
+    const [{ deckIndexPage, deckPage }, { lesson }] = await Promise.all([import('./lessons/deck'), import('./lessons/catalog')]);
     if (rest.length === 0) return deckIndexPage();
+    // The widgets of every slide of this lesson, so turning a slide never waits.
+    const lessonHere = lesson(rest[0] === 'ru' ? 'ru' : 'en', rest[1] ?? '00-applications');
+    await loadWidgets(lessonHere?.slides.flatMap((s) => s.widgets.map((w) => w.name)) ?? []);
     return deckPage(rest[0], rest[1] ?? '00-applications', rest[2], notice);
   }
   const structure = STRUCTURES.find((s) => s.id === first);
-  if (structure?.page) return structure.page(params, notice);
+  if (structure?.load) return (await structure.load())(params, notice);
   if (structure) {
     notice(t(`The ${structure.title.en} page is coming; here is what is ready.`, `Страница «${structure.title.ru}» скоро появится; вот что уже готово.`));
   } else {
@@ -62,9 +84,10 @@ function pageFor(segments: string[], params: URLSearchParams): Page {
 }
 
 function renderNav(active: string): void {
+  skipLink.textContent = t('Skip to content', 'К содержанию');
   const nav = document.getElementById('nav')!;
   nav.replaceChildren(
-    ...STRUCTURES.filter((s) => s.page).map((s) => el('a', { href: `#/${s.id}`, class: s.id === active ? 'active' : '' }, s.title[lang()])),
+    ...STRUCTURES.filter((s) => s.load).map((s) => el('a', { href: `#/${s.id}`, class: s.id === active ? 'active' : '' }, s.title[lang()])),
     el('a', { href: '#/lab', class: active === 'lab' ? 'active' : '', 'data-testid': 'nav-lab' }, t('Lab', 'Лаборатория')),
     el('a', { href: '#/lessons', class: active === 'lessons' ? 'active' : '' }, t('Lessons', 'Лекция')));
   const switcher = document.getElementById('lang-switch')!;
@@ -76,7 +99,7 @@ function renderNav(active: string): void {
 }
 
 document.documentElement.lang = lang();
-window.addEventListener('hashchange', route);
+window.addEventListener('hashchange', () => void route());
 // A language change re-renders the page (the deck moves itself to the other language's slide).
-onLangChange(() => { if (!window.location.hash.startsWith('#/lessons/')) route(); else renderNav('lessons'); });
-route();
+onLangChange(() => { if (!window.location.hash.startsWith('#/lessons/')) void route(); else renderNav('lessons'); });
+void route();

@@ -47,6 +47,42 @@ export function widgetNames(): string[] {
 }
 
 /**
+ * Where each widget is defined: one folder a structure, each its own chunk, so
+ * a slide or a page loads only the widgets it shows. A widget's name starts
+ * with its folder's prefix; the two older names without one are listed.
+ */
+const FOLDERS: Record<string, () => Promise<unknown>> = {
+  bih: () => import('./bih'),
+  bsp: () => import('./bsp'),
+  bvh: () => import('./bvh'),
+  grid: () => import('./grid'),
+  kd: () => import('./kdtree'),
+  layout: () => import('./layout'),
+  octree: () => import('./octree'),
+  zorder: () => import('./zorder'),
+};
+const UNPREFIXED: Record<string, string> = { hiz: 'octree', 'quadtree-figures': 'octree' };
+
+/** The folder that defines widget `name`, or undefined for a name no folder has. */
+export function widgetFolder(name: string): string | undefined {
+  const folder = UNPREFIXED[name] ?? name.split('-')[0];
+  return folder in FOLDERS ? folder : undefined;
+}
+
+/**
+ * Loads the chunks that define these widgets, each once (a name no folder has
+ * is left for createWidget to refuse with the list of known widgets).
+ */
+export async function loadWidgets(names: Iterable<string>): Promise<void> {
+  const folders = new Set<string>();
+  for (const name of names) {
+    const folder = widgetFolder(name);
+    if (folder && !registry.has(name)) folders.add(folder);
+  }
+  await Promise.all([...folders].map((folder) => FOLDERS[folder]()));
+}
+
+/**
  * Creates a widget from its name and text parameters ("a=2 b=3" in a slide, or a
  * link's query). Bad parameters fall back to defaults; the notes say which.
  * The root gets its data-ready flag at once (base/ready.ts): true for a widget

@@ -36,7 +36,8 @@ export async function open(hash: string, viewport = { width: 1280, height: 900 }
   });
   page.on('pageerror', (error) => errors.push(`pageerror: ${error.message}`));
   await page.goto(url(hash));
-  await page.waitForSelector('#app > *');
+  // A page loads its chunk first: wait for the page itself, not the "Loading…" line (src/app/main.ts).
+  await page.waitForSelector('#app > :not(.page-loading)');
   return { page, errors };
 }
 
@@ -47,8 +48,8 @@ export async function open(hash: string, viewport = { width: 1280, height: 900 }
  * of sleeping; a page without widgets is ready at once.
  */
 export async function ready(page: Page, scope = ''): Promise<void> {
-  await page.waitForFunction((within) => [...document.querySelectorAll(`${within} .widget[data-widget]`)]
-    .every((root) => root.getAttribute('data-ready') === 'true'), scope);
+  await page.waitForFunction((within) => !document.querySelector('#app > .page-loading')
+    && [...document.querySelectorAll(`${within} .widget[data-widget]`)].every((root) => root.getAttribute('data-ready') === 'true'), scope);
 }
 
 /** Counts pixels of a canvas that differ from its most common colour: 0 means blank. */

@@ -10,7 +10,7 @@ import { STRUCTURES } from '../../src/app/pages/structures';
 
 afterAll(closeBrowser);
 
-const PAGES = ['#/', '#/lessons', '#/lessons/en/03-kdtree/4', ...STRUCTURES.filter((s) => s.page).map((s) => `#/${s.id}`)];
+const PAGES = ['#/', '#/lessons', '#/lessons/en/03-kdtree/4', ...STRUCTURES.filter((s) => s.load).map((s) => `#/${s.id}`)];
 
 /** Opens a page with a recorder of CSP violations and of anything an injected script would set. */
 async function openWatched(hash: string) {

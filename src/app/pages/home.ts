@@ -2,7 +2,7 @@
 import { el } from '../../views/base/dom';
 import { lang, t } from '../../views/base/i18n';
 import { formatHash } from '../router';
-import { lesson } from '../lessons/catalog';
+import { hasLesson } from '../lessons/available';
 import { STRUCTURES } from './structures';
 import type { Page } from './page';
 
@@ -10,11 +10,11 @@ export function homePage(): Page {
   const cards = STRUCTURES.map((s) => {
     const l = lang();
     const title = s.title[l], blurb = s.blurb[l];
-    const hasLesson = lesson(l, s.section) !== undefined;
-    if (s.page) {
+    const lessonThere = hasLesson(l, s.section);
+    if (s.load) {
       return el('li', { class: 'card ready' },
         el('a', { href: formatHash([s.id]), class: 'card-link', 'data-testid': `card-${s.id}` }, el('h3', {}, title), el('p', {}, blurb)),
-        hasLesson ? el('a', { href: formatHash(['lessons', l, s.section, '1']), class: 'card-lesson' }, t('Lesson', 'Урок')) : null);
+        lessonThere ? el('a', { href: formatHash(['lessons', l, s.section, '1']), class: 'card-lesson' }, t('Lesson', 'Урок')) : null);
     }
     return el('li', { class: 'card coming', 'data-testid': `card-${s.id}` },
       el('h3', {}, title, el('span', { class: 'badge' }, t('coming', 'скоро'))), el('p', {}, blurb));

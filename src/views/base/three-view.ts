@@ -21,6 +21,8 @@ export class ThreeView {
   private framed: [THREE.Vector3, THREE.Vector3] | null = null;
   /** Laid out at least once: before that a render is at the default size and does not count as drawn. */
   private sized = false;
+  /** Materials taken out of the scene by clearGroup, freed after the next render (see clearGroup). */
+  private retired: THREE.Material[] = [];
 
   constructor(label: string, height = 420) {
     this.element = document.createElement('div');
@@ -30,6 +32,9 @@ export class ThreeView {
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0x10141d);
+    // Checking each shader's compile log waits for the GPU process: in the built app the
+    // shaders are known good, so only the dev server pays for the check.
+    this.renderer.debug.checkShaderErrors = import.meta.env.DEV;
     this.renderer.domElement.setAttribute('role', 'img');
     this.renderer.domElement.setAttribute('aria-label', label);
     this.renderer.domElement.className = 'view3d';
@@ -90,14 +95,31 @@ export class ThreeView {
   render(): void {
     if (this.disposed) return;
     this.renderer.render(this.scene, this.camera);
+    // The new step's materials hold their shader programs now, so freeing the old ones
+    // no longer drops a program to zero users (which would compile it again next step).
+    for (const material of this.retired) material.dispose();
+    this.retired = [];
     if (this.sized || (this.element.isConnected && this.element.getClientRects().length === 0)) markDrawn(this.element, true);
   }
 
-  /** Removes and frees every object of a group (geometries and materials). */
+  /**
+   * Removes and frees every object of a group. Geometries and textures go at once;
+   * materials after the next render: three.js frees a shader program when its last
+   * material is disposed, and compiling it again costs hundreds of milliseconds a
+   * step in software WebGL, while the next step draws with materials of the same kinds.
+   */
   clearGroup(group: THREE.Object3D): void {
     for (const child of [...group.children]) {
       group.remove(child);
-      disposeObject(child);
+      child.traverse((object) => {
+        const mesh = object as THREE.Mesh;
+        mesh.geometry?.dispose();
+        const material = mesh.material as THREE.Material | THREE.Material[] | undefined;
+        for (const m of material === undefined ? [] : Array.isArray(material) ? material : [material]) {
+          disposeTextures(m);
+          this.retired.push(m);
+        }
+      });
     }
   }
 
@@ -108,6 +130,8 @@ export class ThreeView {
     this.resizeObserver.disconnect();
     this.controls.dispose();
     disposeObject(this.scene);
+    for (const material of this.retired) material.dispose();
+    this.retired = [];
     this.renderer.dispose();
     this.renderer.forceContextLoss();
     this.element.remove();
@@ -131,7 +155,16 @@ export function disposeObject(root: THREE.Object3D): void {
     const mesh = object as THREE.Mesh;
     mesh.geometry?.dispose();
     const material = mesh.material as THREE.Material | THREE.Material[] | undefined;
-    if (Array.isArray(material)) material.forEach((m) => m.dispose());
-    else material?.dispose();
+    for (const m of material === undefined ? [] : Array.isArray(material) ? material : [material]) {
+      disposeTextures(m);
+      m.dispose();
+    }
   });
+}
+
+/** Frees the textures a material draws with (a label sprite's canvas, say): material.dispose() leaves them. */
+function disposeTextures(material: THREE.Material): void {
+  for (const value of Object.values(material)) {
+    if (value instanceof THREE.Texture) value.dispose();
+  }
 }

@@ -7,9 +7,10 @@ import { octreeSuite } from './octree';
 import { bihSuite } from './bih';
 import { bspSuite } from './bsp';
 import { kdtreeSuite } from './kdtree';
-import { labSuite } from './lab';
+import { framesSuite, labSuite } from './lab';
 import { layoutsSuite } from './layouts';
 import { rangeSuite } from './range';
+import { uiSuite } from './ui';
 
 export const suites: BenchSuite[] = [
   zorderSuite,
@@ -20,6 +21,8 @@ export const suites: BenchSuite[] = [
   bspSuite,
   kdtreeSuite,
   labSuite,
+  framesSuite,
   layoutsSuite,
   rangeSuite,
+  uiSuite,
 ];
