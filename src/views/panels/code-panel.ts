@@ -2,12 +2,29 @@
  * The code panel: the real source file that runs (imported with Vite's `?raw`),
  * highlighted, with the line of the current `// @step name` marker lit and
  * scrolled into view, and the current event's caption above it.
+ *
+ * The lines show as plain text at once and take their colours a moment later
+ * (highlighting a long file costs a few hundred milliseconds in a slow browser,
+ * which the first picture should not wait for); a file is highlighted once a page.
  */
 import hljs from 'highlight.js/lib/core';
 import typescript from 'highlight.js/lib/languages/typescript';
 import { el } from '../base/dom';
+import { t } from '../base/i18n';
 
 hljs.registerLanguage('typescript', typescript);
+
+/** Each source's highlighted lines, made once (several panels and every re-mount show the same files). */
+const highlightedLines = new Map<string, string[]>();
+
+function highlightLines(source: string): string[] {
+  let lines = highlightedLines.get(source);
+  if (!lines) {
+    lines = splitHighlightedLines(hljs.highlight(source, { language: 'typescript' }).value);
+    highlightedLines.set(source, lines);
+  }
+  return lines;
+}
 
 /**
  * A file a code panel shows: its path, which is core's `*Source` constant (so the
@@ -34,16 +51,23 @@ export class CodePanel {
 
   constructor(source: string, fileName: string) {
     this.markers = stepLines(source);
-    const highlighted = hljs.highlight(source, { language: 'typescript' }).value;
     this.body = el('pre', { class: 'code-body hljs' });
-    // highlight.js spans may cross lines; close and reopen them per line so each line is its own element.
-    for (const html of splitHighlightedLines(highlighted)) {
+    const ready = highlightedLines.get(source);
+    source.split('\n').forEach((text, i) => {
       const line = el('span', { class: 'code-line' });
-      line.innerHTML = html || ' ';
+      if (ready) line.innerHTML = ready[i] || ' ';
+      else line.textContent = text || ' ';
       this.lineElements.push(line);
       this.body.append(line);
+    });
+    if (!ready) {
+      // Colours after the first paint; the same line elements keep their lit class.
+      setTimeout(() => {
+        const lines = highlightLines(source);
+        this.lineElements.forEach((line, i) => { line.innerHTML = lines[i] || ' '; });
+      }, 0);
     }
-    this.element = el('section', { class: 'code-panel', 'aria-label': `Source: ${fileName}` },
+    this.element = el('section', { class: 'code-panel', 'aria-label': t(`Source: ${fileName}`, `Исходный код: ${fileName}`) },
       el('header', { class: 'panel-title' }, el('code', {}, fileName)),
       this.body);
   }
@@ -73,7 +97,11 @@ export class CodePanel {
   }
 }
 
-/** Splits highlight.js HTML into lines, closing open spans at each line end and reopening them on the next. */
+/**
+ * Splits highlight.js HTML into lines, closing open spans at each line end and
+ * reopening them on the next, so each line is its own element (one line per
+ * source line: highlight.js keeps the text's newlines).
+ */
 function splitHighlightedLines(html: string): string[] {
   const lines: string[] = [];
   const open: string[] = [];
