@@ -1,16 +1,31 @@
 /**
  * The lesson deck: `#/lessons` lists the sections, `#/lessons/<lang>/<id>/<n>`
- * shows slide n. Arrow keys, Page Up/Down and space turn slides (a focused
- * widget keeps the arrows for its own stepper); N shows the speaker's notes;
- * the EN/RU switch keeps the slide number.
+ * shows slide n, fitted to the screen (fit.ts) with its widgets in a compact
+ * layout: picture, stepper and caption; the code and state panels fold behind
+ * the "Code" toggle.
+ *
+ * Two windows, as with reveal.js: the projected one (what the class sees) and
+ * the presenter's, opened with S (`?presenter=1`), which shows the notes, the
+ * next slide and a timer beside the same slide. They follow each other's slides
+ * and widget steps over a BroadcastChannel (sync.ts). Notes are never on the
+ * projected window.
+ *
+ * Keys: → / PageDown / space and ← / PageUp turn slides, Home / End; a click in
+ * a widget gives it the arrows until Esc (keys.ts); S opens the presenter
+ * window; C toggles class mode (`?class=1`), which hides the answers on a slide
+ * (a widget marked `spoiler`, a paragraph starting "Answer:") behind "Reveal".
+ * The EN/RU switch keeps the slide number.
  */
 import { el } from '../../views/base/dom';
 import { lang, setLang, t, onLangChange } from '../../views/base/i18n';
 import { createWidget, type Widget } from '../../views/widget';
-import { formatHash } from '../router';
+import { formatHash, parseHash, replaceHash } from '../router';
 import { lesson, LECTURE_SECTIONS } from './catalog';
+import { fitSlide } from './fit';
+import { takeKeysOnClick } from './keys';
 import { renderMarkdown } from './render';
-import { widgetParams } from './slides';
+import { splitSpoiler, widgetParams, type Slide } from './slides';
+import { arrivedByMessage, DeckChannel, follow, seekWidget, slideKey, type DeckMessage } from './sync';
 import type { Page } from '../pages/page';
 
 export function deckIndexPage(): Page {
@@ -28,15 +43,80 @@ export function deckIndexPage(): Page {
   const off = onLangChange(render);
   const element = el('section', { class: 'page deck-home' },
     el('h1', {}, t('Lessons', 'Лекция')),
-    el('p', {}, t('The lecture "Spatial partitioning structures" (V. A. Frolov, Graphics & Media Lab, MSU), section by section, with live widgets where the lecture had pictures. Use ← → to turn slides, N for the speaker\'s notes.',
-      'Лекция «Структуры пространственного разбиения» (В. А. Фролов, лаборатория компьютерной графики и мультимедиа ВМК МГУ) по разделам, с живыми виджетами вместо картинок. ← → листают слайды, N показывает заметки лектора.')),
+    el('p', {}, t('The lecture "Spatial partitioning structures" (V. A. Frolov, Graphics & Media Lab, MSU), section by section, with live widgets where the lecture had pictures.',
+      'Лекция «Структуры пространственного разбиения» (В. А. Фролов, лаборатория компьютерной графики и мультимедиа ВМК МГУ) по разделам, с живыми виджетами вместо картинок.')),
+    el('p', { 'data-testid': 'deck-help' }, t(
+      '← → turn the slides. Click a widget to give it the arrow keys (a ring shows it has them); Esc gives them back. S opens the presenter window: the speaker\'s notes, the next slide and a timer, kept in step with this one. The notes are only there, never on the projected slide (N no longer shows them). C is class mode: answers stay hidden until you reveal them.',
+      '← → листают слайды. Щелчок по виджету отдаёт ему стрелки (рамка показывает, у кого они); Esc возвращает их слайдам. S открывает окно лектора: заметки, следующий слайд и таймер, синхронно с этим окном. Заметки только там, на проецируемом слайде их нет (N их больше не показывает). C — режим занятия: ответы скрыты, пока вы их не откроете.')),
     list);
   return { element, dispose: off };
 }
 
+/** A slide's Markdown as an article, widget slots filled; spoilers (a `spoiler` widget, an "Answer:" paragraph) marked. */
+function slideArticle(slide: Slide, onStep: (widget: number, step: number) => void): { article: HTMLElement; widgets: Widget[] } {
+  const widgets: Widget[] = [];
+  const article = el('article', { class: 'slide', 'data-testid': 'slide', tabindex: -1 });
+  article.innerHTML = renderMarkdown(slide.body);
+  // Widgets one after another (centre beside median) stand side by side, to be compared at a glance.
+  for (const slot of article.querySelectorAll<HTMLElement>(':scope > .widget-slot')) {
+    const before = slot.previousElementSibling;
+    if (before?.classList.contains('widget-slot') || before?.classList.contains('widget-row')) continue;
+    const row: HTMLElement[] = [slot];
+    for (let next = slot.nextElementSibling; next?.classList.contains('widget-slot'); next = next.nextElementSibling) row.push(next as HTMLElement);
+    if (row.length > 1) {
+      const box = el('div', { class: 'widget-row' });
+      slot.before(box);
+      box.append(...row);
+    }
+  }
+  for (const slot of article.querySelectorAll<HTMLElement>('.widget-slot')) {
+    const name = slot.dataset.widget ?? '';
+    const { params, spoiler } = splitSpoiler(slot.dataset.params ?? '');
+    if (spoiler) slot.classList.add('spoiler');
+    const index = widgets.length;
+    try {
+      const { widget, notes: widgetNotes } = createWidget(name, widgetParams(params), {
+        keyboard: 'focus', view: name === 'zorder-cube' ? '3d' : '2d',
+        onState: (values) => { if (typeof values.step === 'number') onStep(index, values.step); },
+      });
+      widgets.push(widget);
+      slot.append(widget.element);
+      for (const note of widgetNotes) slot.prepend(el('p', { class: 'notice-inline' }, note));
+    } catch (error) {
+      slot.append(el('p', { class: 'notice-inline error' }, (error as Error).message));
+    }
+  }
+  for (const p of article.querySelectorAll<HTMLElement>(':scope > p')) {
+    if (/^(Answer|Ответ):/.test(p.textContent ?? '')) p.classList.add('spoiler');
+  }
+  return { article, widgets };
+}
+
+/** The next slide, small: its title and its text, a widget named rather than run. */
+function nextPreview(slide: Slide | undefined): HTMLElement {
+  const box = el('div', { class: 'next-preview', 'data-testid': 'next-slide' });
+  if (!slide) {
+    box.append(el('p', { class: 'muted' }, t('This is the last slide.', 'Это последний слайд.')));
+    return box;
+  }
+  box.innerHTML = renderMarkdown(slide.body);
+  for (const slot of box.querySelectorAll<HTMLElement>('.widget-slot')) {
+    slot.append(el('p', { class: 'muted' }, t(`widget: ${slot.dataset.widget}`, `виджет: ${slot.dataset.widget}`)));
+  }
+  return box;
+}
+
+/** "12:05" since `start` (ms), for the presenter's timer. */
+function clock(start: number): string {
+  const seconds = Math.max(0, Math.floor((Date.now() - start) / 1000));
+  return `${String(Math.floor(seconds / 60)).padStart(2, '0')}:${String(seconds % 60).padStart(2, '0')}`;
+}
+/** The presenter's timer runs from the moment the presenter window opened, across slides (kept per window). */
+let timerStart = Date.now();
+
 export function deckPage(langCode: string, id: string, slideText: string | undefined, notes: (text: string) => void): Page {
   if (langCode !== 'en' && langCode !== 'ru') {
-    notes(`There are no lessons in "${langCode}"; showing English.`);
+    notes(t(`There are no lessons in "${langCode}"; showing English.`, `Уроков на языке «${langCode}» нет; показываю английские.`));
     langCode = 'en';
   }
   if (langCode !== lang()) setLang(langCode as 'en' | 'ru');
@@ -50,58 +130,157 @@ export function deckPage(langCode: string, id: string, slideText: string | undef
     if (slideText !== undefined) notes(t(`Slide ${slideText} does not exist (1..${current.slides.length}); showing slide 1.`, `Слайда ${slideText} нет (1..${current.slides.length}); показываю слайд 1.`));
     index = 1;
   }
-  const slide = current.slides[index - 1];
-  const widgets: Widget[] = [];
-  const content = el('article', { class: 'slide', 'data-testid': 'slide' });
-  content.innerHTML = renderMarkdown(slide.body);
-  for (const slot of content.querySelectorAll<HTMLElement>('.widget-slot')) {
-    const name = slot.dataset.widget ?? '';
-    try {
-      const { widget, notes: widgetNotes } = createWidget(name, widgetParams(slot.dataset.params ?? ''), { keyboard: 'focus', view: name === 'zorder-cube' ? '3d' : '2d' });
-      widgets.push(widget);
-      slot.append(widget.element);
-      for (const note of widgetNotes) slot.prepend(el('p', { class: 'notice-inline' }, note));
-    } catch (error) {
-      slot.append(el('p', { class: 'notice-inline error' }, (error as Error).message));
+  const flags = parseHash(window.location.hash).params;
+  const presenter = flags.get('presenter') === '1';
+  let classMode = !presenter && flags.get('class') === '1';
+  const query = () => [presenter ? 'presenter=1' : '', classMode ? 'class=1' : ''].filter(Boolean).join('&');
+  const hashFor = (l: string, n: number) => formatHash(['lessons', l, id, String(n)], query());
+  const key = slideKey(langCode, id, index);
+
+  // The channel: follow the other window's slide and steps; tell it ours.
+  let mounting = true;
+  let applying = false;
+  const steps = new Map<number, number>();
+  const channel = new DeckChannel((message: DeckMessage) => {
+    if (message.type === 'hello') {
+      channel.post({ type: 'slide', lang: langCode, id, n: index });
+      for (const [widget, step] of steps) channel.post({ type: 'step', lang: langCode, id, n: index, widget, step });
+    } else if (message.type === 'slide') {
+      const other = slideKey(message.lang, message.id, message.n);
+      if (other === key) return;
+      follow(other);
+      window.location.hash = formatHash(['lessons', message.lang, message.id, String(message.n)], query());
+    } else if (message.type === 'step' && slideKey(message.lang, message.id, message.n) === key) {
+      const root = widgets[message.widget]?.element;
+      if (!root || steps.get(message.widget) === message.step) return;
+      applying = true;
+      try { seekWidget(root, message.step); } finally { applying = false; }
     }
-  }
-  const notesBox = el('aside', { class: 'speaker-notes', hidden: true, 'data-testid': 'speaker-notes' });
-  notesBox.innerHTML = slide.notes ? renderMarkdown(slide.notes) : `<p>${t('No notes for this slide.', 'У этого слайда нет заметок.')}</p>`;
+  });
+  const onStep = (widget: number, step: number) => {
+    const before = steps.get(widget);
+    steps.set(widget, step);
+    if (mounting || applying || before === step) return;
+    channel.post({ type: 'step', lang: langCode, id, n: index, widget, step });
+  };
+
+  const slide = current.slides[index - 1];
+  const { article: content, widgets } = slideArticle(slide, onStep);
+  mounting = false;
+  if (!arrivedByMessage(key)) channel.post({ type: 'slide', lang: langCode, id, n: index });
+  if (presenter) channel.post({ type: 'hello' });
+
   const go = (n: number) => {
     const target = Math.min(current.slides.length, Math.max(1, n));
-    if (target !== index) window.location.hash = formatHash(['lessons', langCode, id, String(target)]);
+    if (target !== index) window.location.hash = hashFor(langCode, target);
   };
+  const openPresenter = () => {
+    if (presenter) return;
+    const url = window.location.href.replace(/#.*$/, '') + formatHash(['lessons', langCode, id, String(index)], 'presenter=1');
+    window.open(url, 'spl-presenter', 'popup,width=1280,height=800');
+  };
+  const button = (testId: string, title: string, text: string, action: () => void, extra: Record<string, string | boolean> = {}) => {
+    const b = el('button', { type: 'button', 'data-testid': testId, title, ...extra }, text);
+    b.addEventListener('click', action);
+    return b;
+  };
+  const section = el('section', { class: `page deck compact${presenter ? ' presenter' : ''}${classMode ? ' class-mode' : ''}` });
+  const hasPanels = content.querySelector('.widget .code-panel, .widget .state-panel') !== null;
+  const panelsButton = button('panels-toggle', t('Show or hide the widget\'s code and state panels', 'Показать или скрыть код и состояние виджета'),
+    t('Code', 'Код'), () => togglePanels(), { 'aria-pressed': 'false', hidden: !hasPanels });
+  const classButton = button('class-toggle', t('Class mode (C): answers stay hidden until revealed', 'Режим занятия (C): ответы скрыты, пока их не откроют'),
+    t('Class mode', 'Занятие'), () => toggleClass(), { 'aria-pressed': String(classMode), hidden: presenter });
+  const hint = el('span', { class: 'deck-hint', role: 'status', 'data-testid': 'deck-hint' });
   const nav = el('nav', { class: 'deck-nav' },
     el('a', { href: formatHash(['lessons']), class: 'deck-up' }, t('All lessons', 'Все уроки')),
-    el('button', { type: 'button', 'data-testid': 'slide-prev', disabled: index === 1, title: t('Previous slide (←)', 'Предыдущий слайд (←)') }, '←'),
+    button('slide-prev', t('Previous slide (←)', 'Предыдущий слайд (←)'), '←', () => go(index - 1), { disabled: index === 1 }),
     el('span', { class: 'slide-number', 'data-testid': 'slide-number' }, `${index} / ${current.slides.length}`),
-    el('button', { type: 'button', 'data-testid': 'slide-next', disabled: index === current.slides.length, title: t('Next slide (→)', 'Следующий слайд (→)') }, '→'),
-    el('button', { type: 'button', 'data-testid': 'notes-toggle', title: t('Speaker notes (N)', 'Заметки лектора (N)') }, t('Notes', 'Заметки')),
+    button('slide-next', t('Next slide (→)', 'Следующий слайд (→)'), '→', () => go(index + 1), { disabled: index === current.slides.length }),
+    presenter ? null : button('presenter-open', t('Open the presenter window: notes, next slide, timer (S)', 'Открыть окно лектора: заметки, следующий слайд, таймер (S)'), t('Presenter', 'Окно лектора'), openPresenter),
+    panelsButton, classButton, hint,
     el('span', { class: 'deck-title' }, current.title));
-  const [prev, next, notesButton] = nav.querySelectorAll('button');
-  prev.addEventListener('click', () => go(index - 1));
-  next.addEventListener('click', () => go(index + 1));
-  notesButton.addEventListener('click', () => { notesBox.hidden = !notesBox.hidden; });
+
+  const togglePanels = () => {
+    const open = section.classList.toggle('panels-open');
+    panelsButton.setAttribute('aria-pressed', String(open));
+    refit(true);
+  };
+  const toggleClass = () => {
+    classMode = !classMode;
+    section.classList.toggle('class-mode', classMode);
+    classButton.setAttribute('aria-pressed', String(classMode));
+    replaceHash(hashFor(langCode, index));
+  };
+  // A spoiler shows a "Reveal" button over itself in class mode; revealed, it stays shown on this slide.
+  for (const spoiler of content.querySelectorAll<HTMLElement>('.spoiler')) {
+    const reveal = button('reveal', t('Show the answer to the class', 'Показать ответ классу'), t('Reveal', 'Показать ответ'), () => {
+      spoiler.classList.add('revealed');
+      reveal.remove();
+    }, { class: 'reveal' });
+    spoiler.prepend(reveal);
+  }
+
+  const keyOffs = widgets.map((w) => takeKeysOnClick(w.element, content));
   const onKey = (event: KeyboardEvent) => {
     const target = event.target as HTMLElement | null;
+    if (event.ctrlKey || event.metaKey || event.altKey) return;
     if (target?.closest('.widget') || /^(INPUT|TEXTAREA|SELECT)$/.test(target?.tagName ?? '')) return;
+    if (target?.tagName === 'BUTTON' && (event.key === ' ' || event.key === 'Enter')) return;
     if (event.key === 'ArrowRight' || event.key === 'PageDown' || event.key === ' ') go(index + 1);
     else if (event.key === 'ArrowLeft' || event.key === 'PageUp') go(index - 1);
     else if (event.key === 'Home') go(1);
     else if (event.key === 'End') go(current.slides.length);
-    else if (event.key === 'n' || event.key === 'N') notesBox.hidden = !notesBox.hidden;
+    // Letters by their key's place (event.code), so that S, C and N work with a Russian layout too.
+    else if (event.code === 'KeyS') openPresenter();
+    else if (event.code === 'KeyC' && !presenter) toggleClass();
+    else if (event.code === 'KeyN' && !presenter) hint.textContent = t('The notes are in the presenter window (S).', 'Заметки — в окне лектора (S).');
     else return;
     event.preventDefault();
   };
   document.addEventListener('keydown', onKey);
   // Switching language stays on the same slide of the same lesson.
-  const off = onLangChange((next) => { window.location.hash = formatHash(['lessons', next, id, String(index)]); });
-  const element = el('section', { class: 'page deck' }, nav, content, notesBox);
+  const offLang = onLangChange((next) => { window.location.hash = hashFor(next, index); });
+
+  let body: HTMLElement = content;
+  let tick: ReturnType<typeof setInterval> | null = null;
+  if (presenter) {
+    const notesBox = el('section', { class: 'speaker-notes', 'data-testid': 'speaker-notes' });
+    notesBox.innerHTML = slide.notes ? renderMarkdown(slide.notes) : `<p>${t('No notes for this slide.', 'У этого слайда нет заметок.')}</p>`;
+    const time = el('span', { class: 'presenter-clock', 'data-testid': 'presenter-timer' }, clock(timerStart));
+    tick = setInterval(() => { time.textContent = clock(timerStart); }, 1000);
+    const reset = button('timer-reset', t('Start the timer again', 'Запустить таймер заново'), t('Reset', 'Сброс'), () => { timerStart = Date.now(); time.textContent = clock(timerStart); });
+    const next = current.slides[index];
+    body = el('div', { class: 'presenter-grid' }, content,
+      el('aside', { class: 'presenter-side' },
+        el('div', { class: 'presenter-timer' }, el('span', { class: 'muted' }, t('Time', 'Время')), time, reset),
+        el('h3', {}, t('Notes', 'Заметки')), notesBox,
+        el('h3', {}, next ? t(`Next: ${next.title}`, `Далее: ${next.title}`) : t('Next', 'Далее')), nextPreview(next)));
+  }
+  section.append(nav, body);
+
+  // Fit the slide once it is on screen, again when the screen changes size, and when a widget grows.
+  document.documentElement.classList.add('deck-screen');
+  // With the code panels open the slide scrolls instead: shrinking them to fit would make them unreadable.
+  const refit = (fresh: boolean) => fitSlide(content, fresh, !section.classList.contains('panels-open'));
+  let lastBox = '';
+  const resize = new ResizeObserver(() => {
+    const box = `${content.clientWidth}x${content.clientHeight}`;
+    refit(box !== lastBox);
+    lastBox = box;
+  });
+  resize.observe(content);
+  for (const w of widgets) resize.observe(w.element);
+
   return {
-    element,
+    element: section,
     dispose() {
       document.removeEventListener('keydown', onKey);
-      off();
+      document.documentElement.classList.remove('deck-screen');
+      resize.disconnect();
+      if (tick) clearInterval(tick);
+      channel.close();
+      offLang();
+      for (const off of keyOffs) off();
       for (const w of widgets) w.dispose();
     },
   };

@@ -81,3 +81,13 @@ export function widgetParams(text: string): URLSearchParams {
   }
   return params;
 }
+
+/**
+ * A widget block's parameters without the deck's own `spoiler` flag, which marks a
+ * widget that gives an answer away (class mode hides it until revealed).
+ */
+export function splitSpoiler(text: string): { params: string; spoiler: boolean } {
+  const words = text.split(/\s+/).filter(Boolean);
+  const kept = words.filter((w) => w !== 'spoiler');
+  return { params: kept.join(' '), spoiler: kept.length !== words.length };
+}
