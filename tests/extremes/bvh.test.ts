@@ -21,6 +21,7 @@ import { buildBvh2D } from '../../src/core/bvh/bvh2d';
 import { mulberry32 } from '../../src/core/random';
 import { mergeMeshes, randomSoup } from '../../src/core/scenes/soup';
 import { catchToReport, runIsolated } from '../helpers/isolated';
+import { agreeWithin } from '../core/bvh/tolerance';
 
 const BUILDERS: BvhBuilder[] = ['median', 'binned', 'sweep', 'lbvh'];
 
@@ -417,7 +418,7 @@ describe('options are declared once, as BVH_SCHEMA, and checked against it', () 
   it('the schema lists every option, with the defaults the BVH uses', () => {
     const bvh = new BVH(good);
     expect(Object.keys(BVH_SCHEMA).sort()).toEqual(Object.keys(bvh.options).sort());
-    expect(Object.keys(BVH_SCHEMA).sort()).toEqual(['binAxes', 'bins', 'builder', 'leafSize', 'maxBytes', 'precision', 'traversal', 'triangleTest']);
+    expect(Object.keys(BVH_SCHEMA).sort()).toEqual(['binAxes', 'bins', 'builder', 'leafSize', 'maxBytes', 'precision', 'traversal', 'triangleTest', 'triangles', 'width']);
     for (const [name, spec] of Object.entries(BVH_SCHEMA)) {
       expect(bvh.options[name as keyof typeof bvh.options], name).toBe(spec.default);
       expect(spec.doc.length, name).toBeGreaterThan(20);
@@ -505,5 +506,88 @@ describe('counters(): nodes entered, boxes tested, triangles tested, added up ov
     const empty = new BVH({ positions: new Float32Array(0), indices: new Uint32Array(0) });
     empty.intersect(rays[0]);
     expect(empty.counters()).toEqual({ nodesVisited: 0, boxesTested: 0, trianglesTested: 0 });
+  });
+});
+
+describe("width 4 and precomputed triangles at the extremes, and their bad options", () => {
+  // The largest and smallest scales a BVH built directly takes (2^±100, geometry/range.ts), and between.
+  const scales = [2 ** -88, 1e-24, 1e-6, 1, 1e6, 1e24, 2 ** 88];
+  function scaled(scale: number): { mesh: TriangleMesh; rays: Ray[] } {
+    const soup = randomSoup(400, 5, 0.3);
+    const positions = Float64Array.from(soup.positions, (x) => x * scale);
+    const random = mulberry32(11);
+    const rays: Ray[] = [];
+    for (let i = 0; i < 200; i++) {
+      const o: Vec3 = [(random() * 4 - 2) * scale, (random() * 4 - 2) * scale, (random() * 4 - 2) * scale];
+      rays.push({ origin: o, direction: [random() - 0.5 - o[0] / scale / 4, random() - 0.5 - o[1] / scale / 4, random() - 0.5 - o[2] / scale / 4] });
+    }
+    return { mesh: { positions, indices: soup.indices }, rays };
+  }
+
+  for (const scale of scales) {
+    it(`scale ${scale}: width 4 gives brute force's hits exactly; precomputed within the documented tolerance`, () => {
+      const { mesh, rays } = scaled(scale);
+      for (const precision of ['float32', 'float64'] as const) {
+        if (precision === 'float32' && Math.abs(Math.log2(scale)) > 85) continue; // float32 boxes refuse 2^±90 (tested above)
+        expectSameHits(mesh, new BVH(mesh, { width: 4, precision }), rays);
+        const pre = new BVH(mesh, { width: 4, precision, triangles: 'precomputed' }), pre2 = new BVH(mesh, { precision, triangles: 'precomputed' });
+        const brute = new BruteForce(mesh);
+        let hits = 0;
+        for (const ray of rays) {
+          const want = brute.intersect(ray);
+          if (want) hits++;
+          expect(agreeWithin(mesh, ray, pre.intersect(ray), want), JSON.stringify(ray)).toBeNull();
+          expect(agreeWithin(mesh, ray, pre2.intersect(ray), want), JSON.stringify(ray)).toBeNull();
+        }
+        expect(hits).toBeGreaterThan(20);
+      }
+    });
+  }
+
+  it('an empty mesh and a one-leaf mesh: width 4 and precomputed answer as brute force', () => {
+    const empty = { positions: new Float32Array(0), indices: new Uint32Array(0) };
+    expect(new BVH(empty, { width: 4, triangles: 'precomputed' }).intersect({ origin: [0, 0, 0], direction: [1, 0, 0] })).toBeNull();
+    const one: TriangleMesh = { positions: new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0]), indices: new Uint32Array([0, 1, 2]) };
+    const ray: Ray = { origin: [0.25, 0.25, -1], direction: [0, 0, 1] };
+    expect(new BVH(one, { width: 4 }).intersect(ray)).toEqual(new BruteForce(one).intersect(ray));
+    expect(new BVH(one, { width: 4, triangles: 'precomputed' }).intersect(ray)).toEqual({ t: 1, triangle: 0, u: 0.25, v: 0.25 });
+  });
+
+  it('degenerate triangles (zero area) are never hit by the precomputed test, as by the watertight one', () => {
+    const mesh: TriangleMesh = { positions: new Float64Array([0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]), indices: new Uint32Array([0, 1, 2, 3, 4, 5]) };
+    const bvh = new BVH(mesh, { triangles: 'precomputed', width: 4 });
+    expect(bvh.intersect({ origin: [0.5, 0, -1], direction: [0, 0, 1] })).toBeNull();
+    expect(bvh.intersect({ origin: [-1, 0, 0], direction: [1, 0, 0] })).toBeNull();
+  });
+
+  it('a bad width is a RangeError naming 2 or 4; a bad triangles a RangeError naming its values; wrong kinds TypeErrors', () => {
+    for (const width of [3, 1, 8, 2.5, 0, -4]) expect(() => new BVH(randomSoup(10), { width: width as 2 })).toThrow(RangeError);
+    expect(() => new BVH(randomSoup(10), { width: 3 as 2 })).toThrow(/^options\.width of the bvh must be 2 or 4, got 3$/);
+    expect(() => new BVH(randomSoup(10), { width: '4' as unknown as 4 })).toThrow(TypeError);
+    expect(() => new BVH(randomSoup(10), { triangles: 'baked' as 'indexed' })).toThrow(/^options\.triangles of the bvh must be one of 'indexed', 'precomputed', got "baked"$/);
+    expect(() => new BVH(randomSoup(10), { triangles: 1 as unknown as 'indexed' })).toThrow(TypeError);
+  });
+
+  it('stats() and the budget count the wide nodes and the precomputed triangles', () => {
+    const mesh = randomSoup(2000, 4, 0.1);
+    const plain = new BVH(mesh), wide = new BVH(mesh, { width: 4 }), pre = new BVH(mesh, { triangles: 'precomputed' });
+    const w = wide.stats(), p = pre.stats();
+    expect(w.wideNodeBytes).toBe(wide.wide!.nodeCount * 112);
+    expect(w.bytes).toBe(plain.stats().bytes + w.wideNodeBytes);
+    expect(p.precomputedTriangleBytes).toBe(2000 * 96);
+    expect(p.bytes).toBe(plain.stats().bytes + 2000 * 96);
+    expect(plain.stats()).toMatchObject({ wideNodeBytes: 0, precomputedTriangleBytes: 0 });
+    // A budget that fits the plain tree but not the extra arrays is refused, naming them.
+    const least = (options: BvhOptions) => {
+      let lo = 0, hi = 1 << 26;
+      while (hi - lo > 1) { const mid = Math.floor((lo + hi) / 2); try { new BVH(mesh, { ...options, maxBytes: mid }); hi = mid; } catch { lo = mid; } }
+      return hi;
+    };
+    const base = least({});
+    // The transforms and wide nodes are counted after the build's scratch is given back: they raise the least budget, by less than their size.
+    expect(least({ triangles: 'precomputed' })).toBeGreaterThan(base);
+    expect(least({ width: 4 })).toBeGreaterThan(base);
+    expect(() => new BVH(mesh, { triangles: 'precomputed', maxBytes: base })).toThrow(/precomputed transforms of 2000 triangles/);
+    expect(() => new BVH(mesh, { width: 4, maxBytes: base })).toThrow(/the 4-wide nodes/);
   });
 });

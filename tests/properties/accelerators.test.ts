@@ -56,7 +56,11 @@ function makeRay(mesh: TriangleMesh, r: RaySpec): Ray {
 function optionsArb(schema: OptionSchema): fc.Arbitrary<Record<string, unknown>> {
   const fields: Record<string, fc.Arbitrary<unknown>> = {};
   for (const [name, spec] of Object.entries(schema)) {
+    // The BVH's precomputed triangles are not watertight: they agree with brute force within a tolerance,
+    // checked in tests/properties/bvh-precomputed.test.ts, not exactly as here.
+    if (name === 'triangles') continue;
     if (spec.type === 'enum') fields[name] = fc.constantFrom(...spec.values);
+    else if (spec.type === 'integer' && spec.values) fields[name] = fc.constantFrom(...spec.values);
     else if (spec.type === 'boolean') fields[name] = fc.boolean();
     else if (spec.type === 'integer' && (name === 'leafSize' || name === 'maxDepth' || name === 'bins')) {
       fields[name] = fc.integer({ min: Math.max(spec.min, name === 'maxDepth' ? 1 : spec.min), max: Math.min(spec.max, spec.min + 8) });

@@ -16,7 +16,14 @@
  *   leafSize  1..16, at most this many triangles a leaf [4]
  *   precision 'float32' | 'float64' node bounds         ['float32']
  *   traversal 'stack' | 'skip'                          ['stack']
+ *   width     2 | 4 children a node                      [2]
+ *   triangles 'indexed' | 'precomputed'                 ['indexed']
  *   maxBytes  the build's memory budget                 [256 MiB]
+ *
+ * width 4 collapses the built binary tree into a BVH4 (wide.ts) and the
+ * queries walk that; the binary nodes stay (the views, stats and sahCost read
+ * them). triangles 'precomputed' stores a Baldwin-Weber transform a triangle
+ * in leaf order (geometry/precomputed.ts) and tests with it.
  *
  * The queries count their work (counters(): nodes entered, boxes tested,
  * triangles tested); the walks keep the counts in locals and add them here
@@ -29,16 +36,22 @@ import { triangleTestOf, type TriangleTest, type TriangleTestName } from '../geo
 import { FLOAT32_EXPONENT_LIMIT, largestMagnitude, requireRawRange } from '../geometry/range';
 import { resolveOptions } from '../options';
 import { buildBudget, buildNodes, buildOptionsOf, meshBoxes, type BvhBuildEvent, type BvhBuildOptions } from './build';
+import { BYTES_PER_PRECOMPUTED_TRIANGLE, intersectPrecomputed, precomputeTriangles } from '../geometry/precomputed';
 import { BVH_SCHEMA } from './schema';
 import { maxDepthOf, sahCost, isLeaf, type BvhNodes } from './layout';
 import { traverseStack } from './traverseStack';
 import { traverseSkip } from './traverseSkip';
+import { BYTES_PER_WIDE_NODE_F32, BYTES_PER_WIDE_NODE_F64, collapseToWide, traverseWide, type WideMeshData, type WideNodes } from './wide';
 
 export type BvhTraversal = 'stack' | 'skip';
+export type BvhWidth = 2 | 4;
+export type BvhTriangleStorage = 'indexed' | 'precomputed';
 
 export interface BvhOptions extends BvhBuildOptions {
   traversal?: BvhTraversal;
   triangleTest?: TriangleTestName;
+  width?: BvhWidth;
+  triangles?: BvhTriangleStorage;
 }
 
 /** What a traversal needs: the nodes, the vertices, and the leaf-ordered vertex indices. */
@@ -51,6 +64,8 @@ export interface BvhMeshData {
   stack: Uint32Array;
   /** The ray/triangle test (options.triangleTest); the watertight one when not given. */
   triangleTest?: TriangleTest;
+  /** What the test reads instead of `positions` when given: the precomputed transforms, in leaf order (options.triangles). */
+  triangleData?: Float64Array;
 }
 
 export class BVH implements RayAccelerator, BvhMeshData {
@@ -60,7 +75,12 @@ export class BVH implements RayAccelerator, BvhMeshData {
   readonly stack: Uint32Array;
   readonly traversal: BvhTraversal;
   readonly triangleTest: TriangleTest;
+  readonly triangleData: Float64Array | undefined;
+  readonly width: BvhWidth;
+  /** The 4-wide tree the queries walk (width 4), or null. */
+  readonly wide: WideNodes | null;
   readonly options: Required<BvhOptions>;
+  private readonly wideData: WideMeshData | null;
   private readonly depth: number;
   private cachedSah = NaN;
 
@@ -69,9 +89,11 @@ export class BVH implements RayAccelerator, BvhMeshData {
     const checked = resolveOptions('bvh', BVH_SCHEMA, options);
     const resolved = buildOptionsOf(checked);
     const traversal = checked.traversal as BvhTraversal;
-    this.options = { ...resolved, traversal, triangleTest: checked.triangleTest as TriangleTestName };
+    const width = checked.width as BvhWidth, triangles = checked.triangles as BvhTriangleStorage;
+    this.options = { ...resolved, traversal, triangleTest: checked.triangleTest as TriangleTestName, width, triangles };
     this.traversal = traversal;
-    this.triangleTest = triangleTestOf(checked.triangleTest);
+    this.width = width;
+    this.triangleTest = triangles === 'precomputed' ? intersectPrecomputed : triangleTestOf(checked.triangleTest);
     // float32 boxes of a scene below 2^-90 or above 2^90 would lose their bits (or round to zero).
     if (resolved.precision === 'float32') {
       requireRawRange(largestMagnitude(mesh.positions), 'bvh', FLOAT32_EXPONENT_LIMIT, "float32 node boxes (or use precision: 'float64')");
@@ -91,16 +113,34 @@ export class BVH implements RayAccelerator, BvhMeshData {
     this.depth = maxDepthOf(this.nodes);
     budget.give(4 * this.nodes.nodeCount);
     this.stack = new Uint32Array(this.depth + 2);
+    if (triangles === 'precomputed') {
+      budget.take(BYTES_PER_PRECOMPUTED_TRIANGLE * tris.length, `the precomputed transforms of ${tris.length} triangles (${BYTES_PER_PRECOMPUTED_TRIANGLE} bytes each)`);
+      this.triangleData = precomputeTriangles(mesh.positions, ix, tris);
+    } else this.triangleData = undefined;
+    if (width === 4) {
+      // collapseToWide allocates one wide node a binary inner node, then trims to the nodes written.
+      const bytesPerWide = resolved.precision === 'float32' ? BYTES_PER_WIDE_NODE_F32 : BYTES_PER_WIDE_NODE_F64;
+      const room = bytesPerWide * Math.max(0, (this.nodes.nodeCount - 1) / 2);
+      budget.take(room, 'the 4-wide nodes');
+      this.wide = collapseToWide(this.nodes);
+      budget.give(room - this.wide.buffer.byteLength);
+      this.wideData = { wide: this.wide, positions: this.positions, leafIndices: this.leafIndices, triangles: tris, triangleTest: this.triangleTest, triangleData: this.triangleData };
+    } else {
+      this.wide = null;
+      this.wideData = null;
+    }
   }
 
   /** The nearest hit; with `out`, written into it (no allocation a ray) and returned. */
   intersect(ray: Ray, out?: Hit): Hit | null {
     const c = this.queryCounters;
+    if (this.wideData !== null) return traverseWide(this.wideData, ray, false, undefined, c, out);
     return this.traversal === 'stack' ? traverseStack(this, ray, false, undefined, c, out) : traverseSkip(this, ray, false, undefined, c, out);
   }
 
   occluded(ray: Ray): boolean {
     const out = this.shadowHit, c = this.queryCounters;
+    if (this.wideData !== null) return traverseWide(this.wideData, ray, true, undefined, c, out) !== null;
     return (this.traversal === 'stack' ? traverseStack(this, ray, true, undefined, c, out) : traverseSkip(this, ray, true, undefined, c, out)) !== null;
   }
 
@@ -125,8 +165,14 @@ export class BVH implements RayAccelerator, BvhMeshData {
     let leaves = 0;
     for (let i = 0; i < n.nodeCount; i++) if (isLeaf(n, i)) leaves++;
     if (Number.isNaN(this.cachedSah)) this.cachedSah = sahCost(n);
+    const wideBytes = this.wide ? this.wide.buffer.byteLength : 0;
+    const triangleBytes = this.triangleData ? this.triangleData.byteLength : 0;
     return {
-      bytes: n.buffer.byteLength + n.triangles.byteLength + this.leafIndices.byteLength + this.stack.byteLength,
+      bytes: n.buffer.byteLength + n.triangles.byteLength + this.leafIndices.byteLength + this.stack.byteLength + wideBytes + triangleBytes,
+      /** Of `bytes`: the 4-wide nodes (width 4), and the precomputed triangles (triangles 'precomputed'). */
+      wideNodeBytes: wideBytes,
+      wideNodes: this.wide ? this.wide.nodeCount : 0,
+      precomputedTriangleBytes: triangleBytes,
       nodes: n.nodeCount,
       leaves,
       maxDepth: this.depth,

@@ -27,3 +27,9 @@ export {
   type Plane as FrustumPlane, type FrustumCamera, type FrustumEvent as BvhFrustumEvent, type FrustumResult as BvhFrustumResult,
 } from './frustum';
 export { buildBvh2D, nodeBox2 as bvhNodeBox2, nodeCircle2 as bvhNodeCircle2, type Bvh2D, type Circle2 as BvhCircle2 } from './bvh2d';
+export { type BvhWidth, type BvhTriangleStorage } from './bvh';
+export {
+  collapseToWide, traverseWide, BVH_WIDE_STEPS, bvhWideSource, WIDE_EMPTY, BYTES_PER_WIDE_NODE_F32, BYTES_PER_WIDE_NODE_F64,
+  type WideNodes, type WideMeshData, type WideBuildEvent, type WideTraversalEvent,
+} from './wide';
+export { precomputeTriangles, intersectPrecomputed, BYTES_PER_PRECOMPUTED_TRIANGLE } from '../geometry/precomputed';

@@ -74,23 +74,48 @@ export function trimNodes(nodes: BvhNodes, nodeCount: number): BvhNodes {
   return viewNodes(nodes.precision, nodes.buffer.slice(0, nodeCount * bytesPerNode), nodeCount, nodes.triangles);
 }
 
-// ---- Named accessors (the traversals inline the same arithmetic in their hot loops) ----
+// ---- The flagAndData word: the one place that knows its bits ----
+// Small functions of one number: V8 inlines them into the traversals' hot loops
+// (measured: no slow-down, docs/bvh.md), so every walk decodes the word here.
+
+/** Whether a flagAndData word (or a wide node's child word, wide.ts) is a leaf's. */
+export function isLeafWord(word: number): boolean {
+  return (word & LEAF_FLAG) !== 0;
+}
+
+/** An inner node's word: its right child (the left child is the next node). */
+export function rightChildOfWord(word: number): number {
+  return (word & 0x7fffffff) >>> 2;
+}
+
+/** A leaf's word: the index into `triangles` of its first primitive. */
+export function leafFirstOfWord(word: number): number {
+  return word & FIRST_MASK;
+}
+
+/** A leaf's word: one past its last primitive (first + count). */
+export function leafEndOfWord(word: number): number {
+  return (word & FIRST_MASK) + ((word >>> 27) & 15) + 1;
+}
+
+// ---- Named accessors of node n ----
 
 export function skipLinkOf(nodes: BvhNodes, node: number): number {
   return nodes.words[node * nodes.wordStride + nodes.wordOffset];
 }
 
-function flagAndData(nodes: BvhNodes, node: number): number {
+/** Node n's flagAndData word (the table above). */
+export function flagAndData(nodes: BvhNodes, node: number): number {
   return nodes.words[node * nodes.wordStride + nodes.wordOffset + 1];
 }
 
 export function isLeaf(nodes: BvhNodes, node: number): boolean {
-  return (flagAndData(nodes, node) & LEAF_FLAG) !== 0;
+  return isLeafWord(flagAndData(nodes, node));
 }
 
 /** The right child of an inner node (the left child is node + 1). */
 export function rightChild(nodes: BvhNodes, node: number): number {
-  return (flagAndData(nodes, node) & 0x7fffffff) >>> 2;
+  return rightChildOfWord(flagAndData(nodes, node));
 }
 
 export function splitAxis(nodes: BvhNodes, node: number): number {
@@ -99,11 +124,12 @@ export function splitAxis(nodes: BvhNodes, node: number): number {
 
 /** Index into `triangles` of a leaf's first primitive. */
 export function leafFirst(nodes: BvhNodes, node: number): number {
-  return flagAndData(nodes, node) & FIRST_MASK;
+  return leafFirstOfWord(flagAndData(nodes, node));
 }
 
 export function leafCount(nodes: BvhNodes, node: number): number {
-  return ((flagAndData(nodes, node) >>> 27) & 15) + 1;
+  const word = flagAndData(nodes, node);
+  return leafEndOfWord(word) - leafFirstOfWord(word);
 }
 
 export function nodeBounds(nodes: BvhNodes, node: number): AABB {

@@ -18,7 +18,7 @@ import type { Hit, Ray } from '../types';
 import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, type PreparedRay } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
-import { LEAF_FLAG, isLeaf, leafCount, leafFirst, roundUpF32, type BvhNodes } from './layout';
+import { isLeaf, leafCount, leafFirst, roundUpF32, type BvhNodes } from './layout';
 import type { BvhMeshData } from './bvh';
 import { CULL_SCALE, CULL_SHRINK, cullBound, type TraversalCounters } from './traverseStack';
 
@@ -120,7 +120,6 @@ export function sphereEntry(r: PreparedRay, cx: number, cy: number, cz: number, 
   return t0 <= t1 ? t0 : Infinity;
 }
 
-const FIRST_MASK = (1 << 27) - 1;
 const scratchRay = emptyPreparedRay();
 const scratchHit = emptyTriangleHit();
 let stackT = new Float64Array(64);
@@ -134,8 +133,8 @@ export function traverseSphereTree(
   tree: SphereTree, bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<SphereEvent>, counters?: TraversalCounters,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { positions, leafIndices, stack } = bvh;
-  const test = bvh.triangleTest ?? intersectTriangle;
+  const { leafIndices, stack } = bvh;
+  const test = bvh.triangleTest ?? intersectTriangle, positions = bvh.triangleData ?? bvh.positions;
   const { nodes, spheres: s } = tree;
   const { words: w, nodeCount, wordStride, wordOffset, triangles } = nodes;
   if (stackT.length < stack.length) stackT = new Float64Array(stack.length);
@@ -149,7 +148,11 @@ export function traverseSphereTree(
   if (tEntry === Infinity) sp = -1;
   while (sp >= 0) {
     const word = w[node * wordStride + wordOffset + 1];
-    if ((word & LEAF_FLAG) === 0) {
+    // The flagAndData word decoded in place, as layout.ts's isLeafWord / rightChildOfWord / leafFirstOfWord /
+    // leafEndOfWord do (tests/core/bvh/layout-words.test.ts holds the two to the same answers). Here, beside two
+    // inlined sphere tests, the helper calls used up V8's inlining budget and left one sphere test a real call:
+    // 0.73x-0.80x in one process (docs/bvh.md), so this walk keeps the arithmetic.
+    if ((word & 0x80000000) === 0) {
       const left = node + 1, right = (word & 0x7fffffff) >>> 2;
       const tLeft = sphereEntry(r, s[4 * left], s[4 * left + 1], s[4 * left + 2], s[4 * left + 3], tMin, tCull);
       const tRight = sphereEntry(r, s[4 * right], s[4 * right + 1], s[4 * right + 2], s[4 * right + 3], tMin, tCull);
@@ -166,7 +169,7 @@ export function traverseSphereTree(
       if (tLeft !== Infinity) { node = left; continue; }
       if (tRight !== Infinity) { node = right; continue; }
     } else {
-      const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
+      const first = word & 0x7ffffff, end = first + ((word >>> 27) & 15) + 1;
       leaves++;
       for (let i = first; i < end; i++) {
         const hit = test(r, positions, leafIndices, i, tMin, tClosest, scratchHit);

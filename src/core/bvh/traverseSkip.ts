@@ -13,7 +13,7 @@ import type { Hit, Ray } from '../types';
 import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, boxEntry } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
-import { LEAF_FLAG } from './layout';
+import { isLeafWord, leafEndOfWord, leafFirstOfWord } from './layout';
 import type { BvhMeshData } from './bvh';
 import { CULL_SCALE, CULL_SHRINK, cullBound, type TraversalCounters } from './traverseStack';
 
@@ -30,7 +30,6 @@ export type BvhSkipEvent =
   /** The walk reached the end (a skipLink equal to nodeCount), or an any-hit query stopped. */
   | { step: 'done'; triangle: number; t: number };
 
-const FIRST_MASK = (1 << 27) - 1;
 const scratchRay = emptyPreparedRay();
 const scratchHit = emptyTriangleHit();
 
@@ -38,8 +37,9 @@ export function traverseSkip(
   bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhSkipEvent>, counters?: TraversalCounters, out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { nodes, positions, leafIndices } = bvh;
-  const test = bvh.triangleTest ?? intersectTriangle;
+  const { nodes, leafIndices } = bvh;
+  // The test and what it reads: the vertices, or the precomputed triangles (options.triangles).
+  const test = bvh.triangleTest ?? intersectTriangle, positions = bvh.triangleData ?? bvh.positions;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
   // The ray in locals for the whole walk (the box test's inputs).
   const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz, nx = r.nearX, ny = r.nearY, nz = r.nearZ;
@@ -61,13 +61,13 @@ export function traverseSkip(
       continue;
     }
     const word = w[wi + 1];
-    const leaf = (word & LEAF_FLAG) !== 0;
+    const leaf = isLeafWord(word);
     trace?.({ step: 'box-hit', node, tEntry, leaf, next: leaf ? w[wi] : node + 1 }); // @step box-hit
     if (!leaf) {
       node++;
       continue;
     }
-    const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
+    const first = leafFirstOfWord(word), end = leafEndOfWord(word);
     for (let i = first; i < end; i++) {
       const hit = test(r, positions, leafIndices, i, tMin, tClosest, scratchHit);
       tested++;

@@ -24,7 +24,7 @@ import type { Hit, QueryCounters, Ray } from '../types';
 import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, boxEntry } from '../geometry/ray';
 import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
-import { LEAF_FLAG } from './layout';
+import { isLeafWord, leafEndOfWord, leafFirstOfWord, rightChildOfWord } from './layout';
 import type { BvhMeshData } from './bvh';
 
 export const BVH_STACK_STEPS = ['root', 'visit', 'push', 'pop', 'leaf-test', 'hit', 'done'] as const;
@@ -68,7 +68,6 @@ export function cullBound(t: number): number {
   return t >= 0 ? t * CULL_SCALE : t * CULL_SHRINK;
 }
 
-const FIRST_MASK = (1 << 27) - 1;
 const scratchRay = emptyPreparedRay();
 const scratchHit = emptyTriangleHit();
 let stackT = new Float64Array(64);
@@ -77,8 +76,9 @@ export function traverseStack(
   bvh: BvhMeshData, ray: Ray, anyHit = false, trace?: Tracer<BvhStackEvent>, counters?: TraversalCounters, out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { nodes, positions, leafIndices, stack } = bvh;
-  const test = bvh.triangleTest ?? intersectTriangle;
+  const { nodes, leafIndices, stack } = bvh;
+  // The test and what it reads: the vertices, or the precomputed triangles (options.triangles).
+  const test = bvh.triangleTest ?? intersectTriangle, positions = bvh.triangleData ?? bvh.positions;
   const { bounds: b, words: w, nodeCount, floatStride, wordStride, wordOffset, triangles } = nodes;
   if (stackT.length < stack.length) stackT = new Float64Array(stack.length);
   const tStack = stackT;
@@ -97,9 +97,9 @@ export function traverseStack(
   if (tEntry === Infinity) sp = -1;
   while (sp >= 0) {
     const word = w[node * wordStride + wordOffset + 1];
-    if ((word & LEAF_FLAG) === 0) {
+    if (!isLeafWord(word)) {
       // Inner node: test both children, go to the nearer, keep the farther for later.
-      const left = node + 1, right = (word & 0x7fffffff) >>> 2;
+      const left = node + 1, right = rightChildOfWord(word);
       const tLeft = boxEntry(b, left * floatStride, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tCull);
       const tRight = boxEntry(b, right * floatStride, ox, oy, oz, ix, iy, iz, nx, ny, nz, tMin, tCull);
       boxes += 2;
@@ -116,7 +116,7 @@ export function traverseStack(
       if (tRight !== Infinity) { node = right; continue; }
     } else {
       // Leaf: test its triangles, keeping the closest (ties to the lower index).
-      const first = word & FIRST_MASK, end = first + ((word >>> 27) & 15) + 1;
+      const first = leafFirstOfWord(word), end = leafEndOfWord(word);
       leaves++;
       for (let i = first; i < end; i++) {
         const hit = test(r, positions, leafIndices, i, tMin, tClosest, scratchHit);

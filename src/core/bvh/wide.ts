@@ -24,8 +24,8 @@
 import type { Hit, QueryCounters, Ray } from '../types';
 import type { Tracer } from '../trace';
 import { prepareRay, emptyPreparedRay, SLAB_FAR_SCALE, SLAB_FAR_SHRINK } from '../geometry/ray';
-import { emptyTriangleHit, intersectTriangle } from '../geometry/triangle';
-import { LEAF_FLAG, isLeaf, rightChild, type BvhNodes } from './layout';
+import { emptyTriangleHit, intersectTriangle, type TriangleTest } from '../geometry/triangle';
+import { flagAndData, isLeaf, isLeafWord, leafEndOfWord, leafFirstOfWord, rightChild, type BvhNodes } from './layout';
 // The slack of the binary walk: a box tying with the closest hit is still entered (see CULL_SLACK there).
 import { CULL_SCALE, CULL_SHRINK } from './traverseStack';
 
@@ -74,8 +74,7 @@ export function collapseToWide(binary: BvhNodes, trace?: Tracer<WideBuildEvent>)
   });
   if (binary.nodeCount === 0) return empty(WIDE_EMPTY);
   for (let k = 0; k < 3; k++) { rootBox[4 * k] = b[k]; rootBox[12 + 4 * k] = b[3 + k]; }
-  const leafWord = (n: number) => binary.words[n * binary.wordStride + binary.wordOffset + 1];
-  if (isLeaf(binary, 0)) return empty(leafWord(0));
+  if (isLeaf(binary, 0)) return empty(flagAndData(binary, 0));
 
   // At most one wide node per binary inner node: enough room, trimmed at the end.
   let inner = 0;
@@ -113,7 +112,7 @@ export function collapseToWide(binary: BvhNodes, trace?: Tracer<WideBuildEvent>)
         continue;
       }
       for (let k = 0; k < 3; k++) { bounds[f + 4 * k + slot] = b[child * bs + k]; bounds[f + 12 + 4 * k + slot] = b[child * bs + 3 + k]; }
-      if (isLeaf(binary, child)) words[w + slot] = leafWord(child);
+      if (isLeaf(binary, child)) words[w + slot] = flagAndData(binary, child);
       else { const next = count++; words[w + slot] = next; todo.push(child, next, depth + 1); }
     }
   }
@@ -130,6 +129,10 @@ export interface WideMeshData {
   positions: Float32Array | Float64Array;
   leafIndices: Uint32Array;
   triangles: Uint32Array;
+  /** The ray/triangle test (the BVH's options.triangleTest); the watertight one when not given. */
+  triangleTest?: TriangleTest;
+  /** What the test reads instead of `positions` when given: the precomputed transforms (options.triangles). */
+  triangleData?: Float64Array;
 }
 
 export type WideTraversalEvent =
@@ -157,7 +160,8 @@ export function traverseWide(
   data: WideMeshData, ray: Ray, anyHit = false, trace?: Tracer<WideTraversalEvent>, counters?: QueryCounters, out?: Hit,
 ): Hit | null {
   const r = prepareRay(ray, scratchRay);
-  const { wide, positions, leafIndices, triangles } = data;
+  const { wide, leafIndices, triangles } = data;
+  const test = data.triangleTest ?? intersectTriangle, positions = data.triangleData ?? data.positions;
   const { bounds: b, words: w, floatStride, wordStride, wordOffset } = wide;
   // A node pushes at most three children: three a level (and a margin) is enough.
   const need = 3 * wide.maxDepth + 8;
@@ -180,7 +184,7 @@ export function traverseWide(
   }
   while (current !== WIDE_EMPTY) {
     visited++;
-    if ((current & LEAF_FLAG) === 0) {
+    if (!isLeafWord(current)) {
       // A wide node: the four boxes, structure-of-arrays; insert each hit child by entry t, nearest last.
       const f = current * floatStride, wo = current * wordStride + wordOffset;
       let hits = 0;
@@ -203,10 +207,10 @@ export function traverseWide(
       if (hits > 0) { current = next; continue; }
     } else {
       // A leaf: its triangles, keeping the closest (ties to the lower index).
-      const first = current & 0x7ffffff, end = first + ((current >>> 27) & 15) + 1;
+      const first = leafFirstOfWord(current), end = leafEndOfWord(current);
       for (let i = first; i < end; i++) {
         tested++;
-        if (!intersectTriangle(r, positions, leafIndices, i, tMin, tClosest, scratchHit)) continue;
+        if (!test(r, positions, leafIndices, i, tMin, tClosest, scratchHit)) continue;
         if (bestTri < 0 || scratchHit.t < tClosest || triangles[i] < bestTri) {
           tClosest = scratchHit.t; bestTri = triangles[i]; bestU = scratchHit.u; bestV = scratchHit.v;
           tCull = tClosest >= 0 ? tClosest * CULL_SCALE : tClosest * CULL_SHRINK;

@@ -3,3 +3,4 @@ export { bvhTraversalWidget } from './traversal';
 export { bvhSpheresWidget } from './spheres';
 export { bvhFrustumWidget } from './frustum';
 export { bvhFpsWidget } from './fps';
+export { bvhWideWidget } from './wide-node';

@@ -5,6 +5,13 @@
  * a triangle, areas relative to the root). Their fastest first-hit path is
  * MeshBVH.raycastFirst(ray, DoubleSide) (our triangles are two-sided), with
  * one reused three.js Ray, as ours reuses one Ray object.
+ *
+ * The first table is issue 16's honest ray sets (src/core/measure/rays.ts):
+ * primary rays of which at least a third hit, shadow rays from those hits,
+ * random rays from inside the box, each reported on its own row with its hit
+ * rate, for four of ours (width 2 and 4, indexed and precomputed triangles)
+ * and theirs. `--quick` (a 20k knot and a 20k soup, fewer rays) is for
+ * development; the full run is for an idle machine.
  */
 import { BufferAttribute, BufferGeometry, DoubleSide, Ray as ThreeRay, Vector3 } from 'three';
 import { MeshBVH, SAH } from 'three-mesh-bvh';
@@ -21,6 +28,7 @@ import { boxEntry, emptyPreparedRay, prepareRay } from '../../../src/core/geomet
 import { emptyTriangleHit, intersectTriangle } from '../../../src/core/geometry/triangle';
 import { buildSphereTree, sphereTreeTightness, traverseSphereTree } from '../../../src/core/bvh/sphereTree';
 import type { Hit, Ray, TriangleMesh } from '../../../src/core/types';
+import { batchRay, cameraRays, defaultLight, emptyRay, fitCamera, randomInsideRays, shadowRays, everyKth, type RayBatch } from '../../../src/core/measure/rays';
 
 interface Scene { name: string; mesh: TriangleMesh }
 
@@ -75,24 +83,6 @@ function theirRun(bvh: MeshBVH, rays: RaySet, from: number, to: number, ray: Thr
   return { ms: performance.now() - t0, hits };
 }
 
-/**
- * Both libraries over the whole ray set, alternating chunk by chunk, so that a
- * burst of load on a shared machine hits both alike; Mrays/s from the summed times.
- */
-function race(ours: BVH, theirs: MeshBVH, rays: RaySet, chunk: number) {
-  const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
-  const tray = new ThreeRay(new Vector3(), new Vector3());
-  const warm = strided(rays, 20_000);
-  ourRun(ours, warm, 0, warm.count, ray); theirRun(theirs, warm, 0, warm.count, tray);
-  let oursMs = 0, theirsMs = 0, oursHits = 0, theirsHits = 0;
-  for (let from = 0; from < rays.count; from += chunk) {
-    const to = Math.min(rays.count, from + chunk);
-    const a = ourRun(ours, rays, from, to, ray), b = theirRun(theirs, rays, from, to, tray);
-    oursMs += a.ms; theirsMs += b.ms; oursHits += a.hits; theirsHits += b.hits;
-  }
-  return { ours: rays.count / oursMs / 1000, theirs: rays.count / theirsMs / 1000, oursHits, theirsHits };
-}
-
 function ourRate(bvh: BVH, rays: RaySet): number {
   const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
   return rays.count / ourRun(bvh, rays, 0, rays.count, ray).ms / 1000;
@@ -104,6 +94,120 @@ function strided(rays: RaySet, count: number): RaySet {
   const data = new Float64Array(6 * n);
   for (let i = 0; i < n; i++) data.set(rays.data.subarray(6 * Math.floor(i * step), 6 * Math.floor(i * step) + 6), 6 * i);
   return { count: n, data };
+}
+
+// ---- Honest ray sets (issue 16): primary rays of which at least a third hit, shadow rays, random rays inside ----
+
+/** One contender of the ray-set race: casts rays [from, to) of a batch through its public call; returns ms and hits. */
+interface Runner { name: string; run(batch: RayBatch, from: number, to: number, shadow: boolean): { ms: number; hits: number } }
+
+/** Ours through the public calls: intersect(ray, out) for first hits, occluded(ray) for shadow rays; one reused Ray and Hit. */
+function ourRunner(name: string, bvh: BVH): Runner {
+  const ray = emptyRay(), out: Hit = { t: 0, triangle: 0, u: 0, v: 0 };
+  return {
+    name,
+    run(batch, from, to, shadow) {
+      let hits = 0;
+      const t0 = performance.now();
+      if (shadow) { for (let i = from; i < to; i++) if (bvh.occluded(batchRay(batch, i, ray))) hits++; }
+      else for (let i = from; i < to; i++) { const hit = bvh.intersect(batchRay(batch, i, ray), out); if (hit) { hits++; blackhole.value += hit.triangle; } }
+      return { ms: performance.now() - t0, hits };
+    },
+  };
+}
+
+/**
+ * three-mesh-bvh's raycastFirst(ray, DoubleSide, near, far), one reused three.js Ray. It has no any-hit
+ * query, so shadow rays are first-hit queries up to the light (near and far are distances: t times |d|).
+ */
+function theirRunner(bvh: MeshBVH): Runner {
+  const ray = new ThreeRay(new Vector3(), new Vector3());
+  return {
+    name: 'three-mesh-bvh',
+    run(batch, from, to, shadow) {
+      const d = batch.data;
+      let hits = 0;
+      const t0 = performance.now();
+      for (let i = from; i < to; i++) {
+        const k = 6 * i;
+        ray.origin.set(d[k], d[k + 1], d[k + 2]);
+        ray.direction.set(d[k + 3], d[k + 4], d[k + 5]);
+        let near = 0, far = Infinity;
+        if (shadow) { const length = Math.hypot(d[k + 3], d[k + 4], d[k + 5]); near = batch.tMin * length; far = batch.tMax * length; }
+        const hit = bvh.raycastFirst(ray, DoubleSide, near, far);
+        if (hit) { hits++; blackhole.value += hit.faceIndex ?? 0; }
+      }
+      return { ms: performance.now() - t0, hits };
+    },
+  };
+}
+
+/** Every runner over the whole batch, alternating chunk by chunk (a burst of load hits all alike), after a warm-up. */
+function raceAll(runners: Runner[], batch: RayBatch, shadow: boolean, chunk: number): { mrays: number[]; hits: number[] } {
+  const warm = everyKth(batch, Math.max(1, Math.floor(batch.count / 5000)) | 1);
+  for (const runner of runners) runner.run(warm, 0, warm.count, shadow);
+  const ms = runners.map(() => 0), hits = runners.map(() => 0);
+  for (let from = 0; from < batch.count; from += chunk) {
+    const to = Math.min(batch.count, from + chunk);
+    runners.forEach((runner, j) => { const res = runner.run(batch, from, to, shadow); ms[j] += res.ms; hits[j] += res.hits; });
+  }
+  return { mrays: ms.map((m) => batch.count / m / 1000), hits };
+}
+
+/**
+ * The three sets of one scene (src/core/measure/rays.ts): primary rays from a
+ * camera moved closer until at least a third hit, shadow rays from those hits
+ * towards the light, random rays from inside the scene's box.
+ */
+function honestSets(bvh: BVH, bounds: ReturnType<typeof meshBounds>, side: number, randomCount: number): [string, RayBatch, boolean][] {
+  const ray = emptyRay(), out: Hit = { t: 0, triangle: 0, u: 0, v: 0 };
+  const fraction = (batch: RayBatch) => { let h = 0; for (let i = 0; i < batch.count; i++) if (bvh.intersect(batchRay(batch, i, ray), out)) h++; return h / batch.count; };
+  const { camera } = fitCamera(bounds, (c) => fraction(cameraRays(c, 48, 48)));
+  const primary = cameraRays(camera, side, side);
+  const points: number[] = [];
+  for (let i = 0; i < primary.count; i++) {
+    const hit = bvh.intersect(batchRay(primary, i, ray), out);
+    if (hit) for (let a = 0; a < 3; a++) points.push(ray.origin[a] + hit.t * ray.direction[a]);
+  }
+  return [['primary', primary, false], ['shadow', shadowRays(Float64Array.from(points), defaultLight(bounds)), true], ['random inside', randomInsideRays(bounds, randomCount), false]];
+}
+
+/**
+ * What the public call costs with a plain ray, the way users write it (a fresh
+ * { origin, direction } literal each call, no `out`: a new Hit a hit), against
+ * the bench's prepared path (one reused Ray and Hit), on the same rays.
+ */
+function plainCall(bvh: BVH, batch: RayBatch, runs: number): { prepared: number; plain: number; plainOut: number } {
+  const ray = emptyRay(), out: Hit = { t: 0, triangle: 0, u: 0, v: 0 };
+  const d = batch.data;
+  const prepared = () => { let s = 0; for (let i = 0; i < batch.count; i++) { const h = bvh.intersect(batchRay(batch, i, ray), out); if (h) s += h.triangle; } blackhole.value += s; };
+  const plain = () => {
+    let s = 0;
+    for (let i = 0; i < batch.count; i++) {
+      const k = 6 * i;
+      const h = bvh.intersect({ origin: [d[k], d[k + 1], d[k + 2]], direction: [d[k + 3], d[k + 4], d[k + 5]] });
+      if (h) s += h.triangle;
+    }
+    blackhole.value += s;
+  };
+  // The same literal, with an out Hit: what is left is the user's own allocation of the literal.
+  const plainOut = () => {
+    let s = 0;
+    for (let i = 0; i < batch.count; i++) {
+      const k = 6 * i;
+      const h = bvh.intersect({ origin: [d[k], d[k + 1], d[k + 2]], direction: [d[k + 3], d[k + 4], d[k + 5]] }, out);
+      if (h) s += h.triangle;
+    }
+    blackhole.value += s;
+  };
+  // Alternate the three, best of `runs` each.
+  const best = [Infinity, Infinity, Infinity], fns = [prepared, plain, plainOut];
+  for (const f of fns) f();
+  for (let run = 0; run < runs; run++) {
+    fns.forEach((f, j) => { const t0 = performance.now(); f(); best[j] = Math.min(best[j], performance.now() - t0); });
+  }
+  const rate = (ms: number) => batch.count / ms / 1000;
+  return { prepared: rate(best[0]), plain: rate(best[1]), plainOut: rate(best[2]) };
 }
 
 /**
@@ -175,15 +279,22 @@ export const bvhSuite: BenchSuite = {
         { name: 'TorusKnot 1M', mesh: torusKnot(1_000_000) },
         { name: 'soup 1M', mesh: randomSoup(1_000_000) },
       ];
-    const side = quick ? 224 : 1000; // 50k or 1M primary rays
-    const randomCount = quick ? 50_000 : 1_000_000;
+    const side = quick ? 224 : 1000; // the trade table's primary rays (50k or 1M, every k-th taken)
     const ours: BvhOptions = { builder: 'binned', bins: 16, leafSize: 4, precision: 'float32', traversal: 'stack' };
 
+    const setSide = quick ? 160 : 500, setRandom = quick ? 20_000 : 250_000;
     const versus: BenchTable = {
-      title: `First hit, ours vs three-mesh-bvh (${side * side} primary, ${randomCount} random rays)`,
-      columns: ['scene', 'triangles', 'rays', 'ours Mrays/s', 'theirs Mrays/s', 'ratio', 'hits ours / theirs'],
+      title: `Three ray sets, ours (width 2, width 4, each with indexed and precomputed triangles) vs three-mesh-bvh, through the public calls (${setSide}x${setSide} primary, their shadow rays, ${setRandom} random rays inside the box)`,
+      columns: ['scene', 'set', 'rays', 'hit rate', 'theirs Mrays/s', 'w2 Mrays/s', 'w4 Mrays/s', 'w2 pre Mrays/s', 'w4 pre Mrays/s', 'w2 / theirs', 'w4 / theirs', 'w2 pre / theirs', 'w4 pre / theirs', 'hits w2 / w4 / w2 pre / w4 pre / theirs'],
       rows: [],
       notes: [],
+    };
+    const calls: BenchTable = {
+      title: 'The public call: a plain ray literal each call (no out) vs the prepared path (one reused Ray and Hit), width 2, primary rays',
+      columns: ['scene', 'rays', 'prepared Mrays/s', 'plain Mrays/s', 'plain + out Mrays/s', 'plain / prepared', 'plain + out / prepared'],
+      rows: [],
+      notes: ['goal: the plain call within 10% of the prepared one (issue 16); best of 5 alternating runs each (--quick: 3, on every 5th ray)',
+        'plain: bvh.intersect({ origin: [x, y, z], direction: [x, y, z] }), a new Hit a hit; plain + out: the same literal with a reused Hit (what remains is the caller\'s own literal)'],
     };
     const build: BenchTable = {
       title: 'SAH build, ours vs three-mesh-bvh (best of runs; SAH cost by one formula, C_trav = C_isect = 1)',
@@ -195,7 +306,6 @@ export const bvhSuite: BenchSuite = {
     // Warm both builders up on a small mesh, so no "first build" below also pays for compiling the code.
     { const warm = torusKnot(20_000); new BVH(warm, ours); new MeshBVH(toGeometry(warm), { strategy: SAH }); }
     for (const scene of scenes) {
-      const n = scene.mesh.indices.length / 3;
       ctx.log(`${scene.name}: building`);
       // Builds alternate (ours, theirs, ours, theirs). Ours: the first build after letting
       // the builder's scratch memory go (it pays the page faults of fresh memory), and the
@@ -222,20 +332,34 @@ export const bvhSuite: BenchSuite = {
       build.rows.push([scene.name, firstMs, oursMs, theirsMs, `${(theirsMs / firstMs).toFixed(2)}x`, `${(theirsMs / oursMs).toFixed(2)}x`, stats.sahCost, theirCost, stats.nodes, theirNodes, stats.bytes]);
 
       const bounds = meshBounds(scene.mesh);
-      const raySets: [string, RaySet][] = [['primary', primaryRays(bounds, side, side)], ['random', randomRays(bounds, randomCount)]];
-      for (const [label, rays] of raySets) {
+      const variants = [
+        ourRunner('w2', our),
+        ourRunner('w4', new BVH(scene.mesh, { ...ours, width: 4 })),
+        ourRunner('w2 pre', new BVH(scene.mesh, { ...ours, triangles: 'precomputed' })),
+        ourRunner('w4 pre', new BVH(scene.mesh, { ...ours, width: 4, triangles: 'precomputed' })),
+      ];
+      const runners = [theirRunner(their), ...variants];
+      for (const [label, batch, shadow] of honestSets(our, bounds, setSide, setRandom)) {
         ctx.log(`${scene.name}: ${label} rays`);
-        const result = race(our, their, rays, 50_000);
-        ratios.push(result.ours / result.theirs);
-        versus.rows.push([scene.name, n, label, result.ours, result.theirs, `${(result.ours / result.theirs).toFixed(2)}x`, `${result.oursHits} / ${result.theirsHits}`]);
+        const { mrays, hits } = raceAll(runners, batch, shadow, 10_000);
+        const theirRate = mrays[0];
+        for (let j = 1; j < mrays.length; j++) ratios.push(mrays[j] / theirRate);
+        versus.rows.push([scene.name, label, batch.count, `${((100 * hits[1]) / batch.count).toFixed(1)}%`, theirRate, mrays[1], mrays[2], mrays[3], mrays[4],
+          ...mrays.slice(1).map((m) => `${(m / theirRate).toFixed(2)}x`), [...hits.slice(1), hits[0]].join(' / ')]);
+        if (label === 'primary') {
+          const sample = quick ? everyKth(batch, 5) : batch, c = plainCall(our, sample, quick ? 3 : 5);
+          calls.rows.push([scene.name, sample.count, c.prepared, c.plain, c.plainOut, (c.plain / c.prepared).toFixed(2), (c.plainOut / c.prepared).toFixed(2)]);
+        }
       }
     }
     const min = (xs: number[]) => Math.min(...xs).toFixed(2);
-    versus.notes!.push(`first-hit speed ratio ours/theirs: min ${min(ratios)}x over ${ratios.length} runs (goal: 3x)`);
-    versus.notes!.push('hit counts differ only where the two triangle tests disagree on edge-grazing rays (ours is watertight, Woop et al. 2013)');
+    versus.notes!.push(`speed ratio ours/theirs: min ${min(ratios)}x over ${ratios.length} (scene, set, variant) cells (goal: 2x on every scene and set, 3x the aim)`);
+    versus.notes!.push('primary: a pinhole camera moved closer (measure/rays.ts fitCamera) until at least a third of the rays hit; shadow: from each primary hit towards the light (ours: occluded(), any hit; theirs: raycastFirst up to the light, it has no any-hit query); random: from uniform points inside the box, uniform directions');
+    versus.notes!.push('hit rate: ours, width 2. Hit counts differ only where the triangle tests disagree on edge-grazing rays (ours is watertight, Woop et al. 2013; precomputed and theirs are not)');
+    versus.notes!.push('w2 / w4: options.width; pre: options.triangles \'precomputed\' (Baldwin & Weber 2016, 96 bytes a triangle)');
     build.notes!.push(`SAH build speed ratio theirs/ours: min ${min(buildRatios)}x for a first build, ${min(rebuildRatios)}x for a rebuild (goal: 3x, with an SAH cost no worse)`);
     build.notes!.push('ours: binned SAH, 16 bins (fewer on small nodes), leaves of at most 4; theirs: strategy SAH (8 bins), targetLeafSize 10 (its default). Our build time includes validating the mesh (theirs does not validate).');
-    versus.notes!.push('both run the same rays alternately in chunks of 50k after a 20k-ray warm-up; Mrays/s = rays / summed time');
+    versus.notes!.push('all run the same rays alternately in chunks of 10k after a warm-up on every 5000th ray; Mrays/s = rays / summed time');
 
     // The trade: build time against tree quality against query speed, for the
     // binned builder's two knobs that matter (axes binned, leaf size), beside
@@ -328,6 +452,6 @@ export const bvhSuite: BenchSuite = {
         ['spheres', tight.sphereArea, tight.sphereVolume, sphereCount.boxesTested / few.count, sphereCount.trianglesTested / few.count, few.count / sphereMs / 1000],
       ],
     };
-    return [versus, build, trade, table, spheres, rayAnatomy(quick)];
+    return [versus, calls, build, trade, table, spheres, rayAnatomy(quick)];
   },
 };

@@ -78,4 +78,40 @@ const coord = fc.oneof(fc.integer({ min: -4, max: 4 }).map((i) => i / 4), fc.dou
     expect(wideWork.nodesVisited).toBeLessThan(binary.nodesVisited * 0.75);
     expect(wideWork.trianglesTested).toBe(binary.trianglesTested);
   });
+
+  it("options.width 4: the BVH's own intersect and occluded walk the wide tree, with the binary tree's answers and fewer steps", () => {
+    const mesh = randomSoup(20000, 9, 0.03);
+    const binary = new BVH(mesh), wide = new BVH(mesh, { width: 4 }), brute = new BruteForce(mesh);
+    expect(binary.width).toBe(2);
+    expect(binary.wide).toBeNull();
+    expect(wide.width).toBe(4);
+    expect(wide.options.width).toBe(4);
+    const random = mulberry32(5);
+    for (let i = 0; i < 3000; i++) {
+      const ray: Ray = { origin: [random() * 4 - 2, random() * 4 - 2, 3], direction: [random() - 0.5, random() - 0.5, -1] };
+      const want = binary.intersect(ray);
+      expect(wide.intersect(ray)).toEqual(want);
+      expect(wide.occluded(ray)).toBe(want !== null);
+      if (i < 200) expect(want).toEqual(brute.intersect(ray));
+    }
+    binary.resetCounters(); wide.resetCounters();
+    for (let i = 0; i < 1000; i++) {
+      const ray: Ray = { origin: [random() * 4 - 2, random() * 4 - 2, 3], direction: [random() - 0.5, random() - 0.5, -1] };
+      binary.intersect(ray); wide.intersect(ray);
+    }
+    expect(wide.counters().nodesVisited).toBeLessThan(binary.counters().nodesVisited * 0.75);
+    expect(wide.counters().trianglesTested).toBe(binary.counters().trianglesTested);
+  });
+
+  it("width 4 with triangleTest 'fast' uses the fast test, as width 2 does", () => {
+    const mesh = randomSoup(3000, 4, 0.05);
+    const a = new BVH(mesh, { triangleTest: 'fast' }), b = new BVH(mesh, { triangleTest: 'fast', width: 4 });
+    const brute = new BruteForce(mesh, { triangleTest: 'fast' });
+    const random = mulberry32(9);
+    for (let i = 0; i < 500; i++) {
+      const ray: Ray = { origin: [random() * 4 - 2, random() * 4 - 2, 3], direction: [random() - 0.5, random() - 0.5, -1] };
+      expect(b.intersect(ray)).toEqual(a.intersect(ray));
+      expect(b.intersect(ray)).toEqual(brute.intersect(ray));
+    }
+  });
 });
