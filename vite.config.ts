@@ -1,5 +1,5 @@
 import { defineConfig, type Plugin } from 'vite';
-import { cspHeader } from './src/csp';
+import { cspHeader, ISOLATION_HEADERS } from './src/csp';
 
 // The app is a static single-page site: `npm run dev` serves it, `npm run build`
 // writes dist/, which the e2e tests serve with `vite preview`.
@@ -7,7 +7,12 @@ import { cspHeader } from './src/csp';
 // and written into index.html as a meta tag, so a page served by any static
 // host keeps it. Vite's dev client needs no inline script, so dev runs under
 // the same policy as the build.
-const headers = { 'Content-Security-Policy': cspHeader(true) };
+// COOP + COEP make the page cross-origin isolated: only then may it share
+// memory (SharedArrayBuffer) with its workers, which the frame tracer in tiles
+// uses (src/views/kit/tile-pool.ts). Everything the app loads is its own
+// (scripts, workers, fonts, styles), so require-corp blocks nothing. A host
+// that does not send them gets the same app, posting copies to its workers.
+const headers = { 'Content-Security-Policy': cspHeader(true), ...ISOLATION_HEADERS };
 
 function cspMeta(): Plugin {
   return {

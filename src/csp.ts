@@ -24,3 +24,14 @@ export function cspHeader(frameAncestors = false): string {
   if (frameAncestors) entries.push("frame-ancestors 'self'");
   return entries.join('; ');
 }
+
+/**
+ * The two headers that make a page cross-origin isolated (crossOriginIsolated
+ * is then true and SharedArrayBuffer may be posted to workers). They have no
+ * meta-tag form: a static host must send them itself, or the page runs
+ * without shared memory (and says so where it matters).
+ */
+export const ISOLATION_HEADERS = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+} as const;

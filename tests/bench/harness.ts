@@ -7,6 +7,8 @@
  * them to bench-results.json.
  */
 
+import { kept, timeRuns, type Timing } from '../../src/core/measure/stats';
+
 export interface BenchTable {
   title: string;
   columns: string[];
@@ -27,24 +29,22 @@ export interface BenchSuite {
   run(ctx: BenchContext): Promise<BenchTable[]> | BenchTable[];
 }
 
-/** Runs `fn` repeatedly for at least `minMs` (after one warm-up call) and returns the best milliseconds per call. */
+/**
+ * Runs `fn` repeatedly for at least `minMs` (after one warm-up call, at least 3 runs, at most
+ * `maxRuns`) and returns the best milliseconds per call. The timing is src/core/measure's
+ * (timeRuns), the one the lab and the widgets use; the bench quotes its fastest run.
+ */
 export function timeIt(fn: () => unknown, minMs = 300, maxRuns = 50): number {
-  fn();
-  let best = Infinity;
-  const start = performance.now();
-  let runs = 0;
-  while (runs < maxRuns && (runs < 3 || performance.now() - start < minMs)) {
-    const t0 = performance.now();
-    fn();
-    const dt = performance.now() - t0;
-    if (dt < best) best = dt;
-    runs++;
-  }
-  return best;
+  return timeRuns(fn, { warmup: 1, runs: 3, minMs, maxRuns }).min;
 }
 
-/** A sink that keeps results alive, so the JIT cannot drop the work being timed. */
-export const blackhole = { value: 0 };
+/** The same, with the median and the spread as well (milliseconds a call). */
+export function timeRunsOf(fn: () => unknown, minMs = 300, maxRuns = 50): Timing {
+  return timeRuns(fn, { warmup: 1, runs: 3, minMs, maxRuns });
+}
+
+/** A sink that keeps results alive, so the JIT cannot drop the work being timed (core/measure's own). */
+export const blackhole = kept;
 
 export function formatNumber(x: number, digits = 3): string {
   if (!Number.isFinite(x)) return String(x);

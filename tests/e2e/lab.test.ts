@@ -5,6 +5,9 @@
  * imported (by the file field and by drag and drop) and measured; a broken one
  * gives its error, as text, and the old scene stays; the link keeps the run;
  * Cancel stops a run; the page speaks Russian without measuring again.
+ * While the lab measures and traces, no task on the page's own thread runs
+ * over 100 ms (a PerformanceObserver of 'longtask' entries); the page is
+ * cross-origin isolated, so its tile workers share memory, and says so.
  */
 import { afterAll, describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
@@ -13,19 +16,21 @@ import { closeBrowser, getBrowser, litPixels, url } from './helpers';
 
 afterAll(closeBrowser);
 
-async function openLab(hash: string): Promise<{ page: Page; errors: string[] }> {
+async function openLab(hash: string, shown = '[data-testid="lab"]'): Promise<{ page: Page; errors: string[] }> {
   const browser = await getBrowser();
   const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
   await page.addInitScript(() => {
-    const w = window as unknown as { __violations: string[] };
+    const w = window as unknown as { __violations: string[]; __longTasks: { start: number; duration: number }[] };
     w.__violations = [];
     document.addEventListener('securitypolicyviolation', (e) => w.__violations.push(`${e.violatedDirective}: ${e.blockedURI}`));
+    w.__longTasks = [];
+    new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__longTasks.push({ start: e.startTime, duration: e.duration }); }).observe({ type: 'longtask', buffered: true });
   });
   const errors: string[] = [];
   page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') errors.push(`${m.type()}: ${m.text()}`); });
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   await page.goto(url(hash));
-  await page.waitForSelector('[data-testid="lab"]');
+  await page.waitForSelector(shown);
   return { page, errors };
 }
 
@@ -38,10 +43,18 @@ async function textOf(page: Page, testId: string): Promise<string> {
 }
 
 const violations = (page: Page) => page.evaluate(() => (window as unknown as { __violations: string[] }).__violations);
+/** The page's clock now, and the tasks on its main thread over 100 ms that started since `from` (the page's clock). */
+const pageNow = (page: Page) => page.evaluate(() => performance.now());
+const longTasksSince = (page: Page, from: number) => page.evaluate((t0) => (window as unknown as { __longTasks: { start: number; duration: number }[] }).__longTasks
+  .filter((e) => e.start >= t0 && e.duration > 100).map((e) => `${e.duration.toFixed(0)} ms at ${e.start.toFixed(0)}`), from);
 
 describe('the trade-offs lab', () => {
   it('runs on a small scene: the tables row by row, the plots, the answer and the three pictures', async () => {
-    const { page, errors } = await openLab('#/lab?scene=torus-1k&size=48&preset=on-demand&run=1');
+    const { page, errors } = await openLab('#/lab?scene=torus-1k&size=48&preset=on-demand');
+    // The page may share memory with its workers (the COOP and COEP headers of the preview server).
+    expect(await page.evaluate(() => window.crossOriginIsolated)).toBe(true);
+    const started = await pageNow(page);
+    await page.getByTestId('lab-run').click();
     // Rows arrive one by one while the worker measures: the first is there before the run is done.
     await page.waitForSelector('[data-testid="lab-row-cost"]', { timeout: 120_000 });
     await done(page);
@@ -63,6 +76,10 @@ describe('the trade-offs lab', () => {
     await picturesDone(page);
     for (const id of ['lab-shaded', 'lab-cost', 'lab-errors']) expect(await litPixels(page, `[data-testid="${id}"]`), id).toBeGreaterThan(200);
     expect(await page.getByTestId('lab-errors').getAttribute('data-wrong')).toBe('0');
+    // Measured and traced in workers: nothing on the page's thread took over 100 ms meanwhile.
+    expect(await longTasksSince(page, started)).toEqual([]);
+    expect(await page.getByTestId('lab-pictures-status').getAttribute('data-shared')).toBe('true');
+    await expect(page.getByTestId('lab-pictures-status').innerText()).resolves.toMatch(/in \d+ ms on \d+ worker\(s\) \(shared memory\)/);
     await expect(page.getByTestId('lab-cost-legend').innerText()).resolves.toMatch(/triangles a ray/);
     // The link now holds the camera and the configurations.
     const hash = await page.evaluate(() => window.location.hash);
@@ -163,6 +180,9 @@ describe('the trade-offs lab', () => {
     expect(await page.getByTestId('lab-row-cost').count()).toBe(3);
     await expect(page.locator('[data-testid="lab-table-cost"] thead').innerText()).resolves.toMatch(/построение, мс/);
     await expect(page.getByTestId('lab-answer').innerText()).resolves.toMatch(/Нужны точные ответы/);
+    // The option tooltips speak Russian too (the schema's docRu).
+    await expect(page.locator('.lab-field[data-option="builder"]').getAttribute('title')).resolves.toMatch(/^как делятся надвое треугольники узла/);
+    await expect(page.locator('.lab-field[data-option="leafSize"]').getAttribute('title')).resolves.toMatch(/узел не более чем из стольких треугольников.* \[1 \.\. 16\]$/);
     await page.getByTestId('lang-en').click();
     await page.goto(url('#/lab?scene=nowhere&c=bvh*leafsize-2&size=7'));
     await page.waitForSelector('[data-testid="lab"]');
@@ -173,4 +193,23 @@ describe('the trade-offs lab', () => {
     expect(errors).toEqual([]);
     await page.close();
   }, 180_000);
+  it('the "20 fps" widget traces with one worker, then with all, in shared memory, and says what it timed', async () => {
+    const { page, errors } = await openLab('#/bvh?part=fps&width=64&height=48&triangles=2000&frames=1', '[data-testid="bvh-fps-run"]');
+    expect(await page.getByTestId('bvh-fps-memory').getAttribute('data-shared')).toBe('true');
+    const started = await pageNow(page);
+    await page.getByTestId('bvh-fps-run').click();
+    await page.waitForSelector('.bvh-fps[data-done="true"]', { timeout: 60_000 });
+    const workers = await page.evaluate(() => Math.max(1, Math.min(8, navigator.hardwareConcurrency || 2)));
+    await expect(page.getByTestId('bvh-fps-one').innerText()).resolves.toMatch(/64x48\s+[\d.]+\s+[\d.]+\s+1\.00×/);
+    await expect(page.getByTestId('bvh-fps-ours').innerText()).resolves.toMatch(/64x48\s+[\d.]+\s+[\d.]+\s+[\d.]+×/);
+    const result = await page.getByTestId('bvh-fps-result').innerText();
+    expect(result).toMatch(new RegExp(`Cores reported by the browser: \\d+; workers started: ${workers}\\.`));
+    expect(result).toMatch(/Tracing only \(first hits\).*Shading the picture on the page took [\d.]+ ms more, not counted above/);
+    expect(result).toMatch(/shared by every worker/);
+    expect(await litPixels(page, 'canvas.fps-canvas')).toBeGreaterThan(100);
+    expect(await longTasksSince(page, started)).toEqual([]);
+    expect(await violations(page)).toEqual([]);
+    expect(errors).toEqual([]);
+    await page.close();
+  }, 90_000);
 });

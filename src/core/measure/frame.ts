@@ -90,3 +90,48 @@ export function traceTile(acc: RayAccelerator, reference: ExactReference, mesh: 
   }
   return { y0: req.y0, y1: req.y1, width: req.width, shade, nodes, triangles, errors };
 }
+
+/**
+ * The first hits of a band of rows, nothing else: the triangle a pixel sees
+ * (-1 where its ray misses) and the t of the hit (Infinity on a miss), written
+ * into `triangle` and `t` from index `offset` on. This is the work the
+ * "20 fps" widget times: tracing only, shading is timed apart (shadeHits).
+ * The rays are the camera's (cameraRays), made row by row, so a pixel's ray
+ * does not depend on how the image is cut into tiles. Returns the hits.
+ */
+export function traceHits(acc: Pick<RayAccelerator, 'intersect'>, camera: Camera, width: number, height: number, y0: number, y1: number,
+  triangle: Int32Array, t: Float64Array, offset = 0): number {
+  const batch = cameraRays(camera, width, height, y0, y1);
+  const ray = emptyRay();
+  const hit: Hit = { t: 0, triangle: 0, u: 0, v: 0 };
+  let hits = 0;
+  for (let i = 0; i < batch.count; i++) {
+    batchRay(batch, i, ray);
+    if (acc.intersect(ray, hit)) {
+      triangle[offset + i] = hit.triangle; t[offset + i] = hit.t;
+      hits++;
+    } else {
+      triangle[offset + i] = -1; t[offset + i] = Infinity;
+    }
+  }
+  return hits;
+}
+
+/**
+ * Grey by the face normal of the triangle each pixel sees, against a fixed
+ * light direction (two-sided), into RGBA; the background where it sees none.
+ */
+export function shadeHits(mesh: TriangleMesh, triangle: Int32Array, rgba: Uint8ClampedArray): void {
+  const p = mesh.positions, ix = mesh.indices;
+  for (let i = 0; i < triangle.length; i++) {
+    const k = 4 * i, tri = triangle[i];
+    if (tri < 0) { rgba[k] = 16; rgba[k + 1] = 20; rgba[k + 2] = 29; rgba[k + 3] = 255; continue; }
+    const a = 3 * ix[3 * tri], b = 3 * ix[3 * tri + 1], c = 3 * ix[3 * tri + 2];
+    const ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
+    const vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
+    const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    const light = Math.abs((nx * 0.4 + ny * 0.8 + nz * 0.45) / (Math.hypot(nx, ny, nz) || 1));
+    const v = 40 + 200 * light;
+    rgba[k] = v * 0.75; rgba[k + 1] = v * 0.85; rgba[k + 2] = v; rgba[k + 3] = 255;
+  }
+}

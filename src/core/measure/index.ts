@@ -15,3 +15,6 @@ export * from './recommend';
 export * from './table';
 export * from './frame';
 export * from './configs';
+export * from './workloads';
+export * from './shared';
+export * from './tile-worker';

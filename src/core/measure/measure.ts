@@ -21,7 +21,7 @@ import {
   compareNearest, countHoles, nearestHits, occlusionMismatches, referenceNearest, referenceOccluded,
   type NearestAccuracy, type NearestAnswers,
 } from './accuracy';
-import { timeRuns, timingOf, type Timing } from './stats';
+import { mraysOf, timeRuns, timingOf, type Timing } from './stats';
 
 export interface SceneSettings {
   /** The primary image: width x height rays. */
@@ -246,10 +246,8 @@ function rateOf(acc: RayAccelerator, batch: RayBatch, occluded: boolean, minMs: 
   acc.resetCounters();
   pass();
   const work = acc.counters();
-  const perPass = (x: number) => (rays.count > 0 ? rays.count / x / 1000 : 0);
   return {
-    // The fastest pass is the highest rate: min and max swap.
-    mrays: { median: perPass(ms.median), min: perPass(ms.max), max: perPass(ms.min), runs: ms.runs },
+    mrays: mraysOf(rays.count, ms),
     rays: rays.count, stride,
     nodesPerRay: rays.count ? work.nodesVisited / rays.count : 0,
     trianglesPerRay: rays.count ? work.trianglesTested / rays.count : 0,

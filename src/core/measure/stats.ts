@@ -51,3 +51,31 @@ function sink(x: unknown): void {
   if (typeof x === 'number') kept.value += x;
   else if (x) kept.value++;
 }
+
+/** One timed call: its value and its milliseconds (a build, a slice of rays: work that is done once, not repeated). */
+export function timeOnce<T>(fn: () => T): { value: T; ms: number } {
+  const t0 = performance.now();
+  const value = fn();
+  return { value, ms: performance.now() - t0 };
+}
+
+/**
+ * timeRuns for work that ends later (a frame traced by workers): `run`
+ * resolves with the milliseconds it measured itself (so it times only what
+ * it says, not the waiting around it), `warmup` runs are dropped, `runs` kept.
+ */
+export async function timeRunsAsync(run: () => Promise<number>, { warmup = 1, runs = 3 } = {}): Promise<Timing> {
+  for (let i = 0; i < warmup; i++) await run();
+  const ms: number[] = [];
+  while (ms.length < Math.max(1, runs)) ms.push(await run());
+  return timingOf(ms);
+}
+
+/**
+ * Million rays a second from the timing of passes over `rays` rays. The
+ * fastest pass is the highest rate, so min and max swap.
+ */
+export function mraysOf(rays: number, passes: Timing): Timing {
+  const rate = (ms: number) => (rays > 0 && ms > 0 ? rays / ms / 1000 : 0);
+  return { median: rate(passes.median), min: rate(passes.max), max: rate(passes.min), runs: passes.runs };
+}

@@ -5,16 +5,20 @@
  * the bench's workload (src/scenes/animated.ts), a slice of pixels at a time.
  * It runs in a Web Worker (bart-worker.ts), so a long kd-tree rebuild never
  * freezes the page; `pause` lets the main-thread fallback yield between slices.
+ * Rebuilds are timed with core/measure's timeOnce, the tracing slice by slice
+ * (only the work, not the pauses); each frame's time is kept for its median.
  */
 import { accelerators } from '../../core/accelerators';
 import { primaryRays, type RaySet } from '../../core/scenes/rays';
 import { animatedScene, traceFourRays, tracePrimaryRays } from '../../scenes/animated';
+import { timeOnce } from '../../core/measure/stats';
 
 export const RACE_KEYS = ['kdtree', 'bih'] as const;
 export type RaceKey = (typeof RACE_KEYS)[number];
 
 export interface RaceSettings { frames: number; width: number; triangles: number }
-export interface RaceRun { buildMs: number; primaryMs: number; fullMs: number; rays: number; hits: number }
+/** Totals over the frames so far; frameMs: each frame's rebuild + full tracing, for the median and the spread. */
+export interface RaceRun { buildMs: number; primaryMs: number; fullMs: number; rays: number; hits: number; frameMs: number[] }
 export interface RaceInfo { frames: number; width: number; height: number; triangles: number }
 
 export type RaceMessage =
@@ -44,9 +48,7 @@ export async function race(settings: RaceSettings, post: (m: RaceMessage) => voi
       if (stopped()) return;
       post({ type: 'phase', phase: 'build', frame: f, frames, key, triangles: scene.triangleCount });
       await pause();
-      const t0 = performance.now();
-      const acc = accelerators[key](mesh);
-      const build = performance.now() - t0;
+      const { value: acc, ms: build } = timeOnce(() => accelerators[key](mesh));
       post({ type: 'phase', phase: 'trace', frame: f, frames, key, triangles: scene.triangleCount });
       const primary = await sliced(camera.count, (i0, i1) => { runs[key].hits += tracePrimaryRays(acc, slice(camera, i0, i1)); },
         (p) => post({ type: 'progress', fraction: (done + 0.3 * p) / total }), stopped, pause);
@@ -57,6 +59,7 @@ export async function race(settings: RaceSettings, post: (m: RaceMessage) => voi
       runs[key].buildMs += build;
       runs[key].primaryMs += build + primary;
       runs[key].fullMs += build + full;
+      runs[key].frameMs.push(build + full);
       done++;
       post({ type: 'progress', fraction: done / total });
     }
@@ -89,5 +92,5 @@ function slice(set: RaySet, i0: number, i1: number): RaySet {
 }
 
 function emptyRun(): RaceRun {
-  return { buildMs: 0, primaryMs: 0, fullMs: 0, rays: 0, hits: 0 };
+  return { buildMs: 0, primaryMs: 0, fullMs: 0, rays: 0, hits: 0, frameMs: [] };
 }

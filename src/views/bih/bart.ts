@@ -14,6 +14,7 @@
  * Nothing runs until Run is pressed.
  */
 import { race, RACE_KEYS, type RaceInfo, type RaceMessage, type RaceRun, type RaceSettings } from './bart-race';
+import { timingOf, spread } from '../../core/measure/stats';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
@@ -197,6 +198,10 @@ class BihBartWidget implements Widget {
       `Lecture: the BIH is ${ratio(LECTURE.primaryFps.bih, LECTURE.primaryFps.kd)} as fast with primary rays and ${ratio(LECTURE.fullFps.bih, LECTURE.fullFps.kd)} with ~4 rays a pixel: the cheaper the tracing, the more the rebuild decides.`,
       `Лекция: BIH быстрее в ${ratio(LECTURE.primaryFps.bih, LECTURE.primaryFps.kd)} на первичных лучах и в ${ratio(LECTURE.fullFps.bih, LECTURE.fullFps.kd)} при ~4 лучах на пиксель: чем дешевле трассировка, тем больше решает перестройка.`)];
     if (runs && frames > 0) {
+      const k = timingOf(runs.kdtree.frameMs), b = timingOf(runs.bih.frameMs);
+      lines.push(t(
+        `A frame (rebuild + ~4 rays a pixel), median of ${frames}: kd ${ms(k.median)} ms (spread ${(100 * spread(k)).toFixed(0)}%), BIH ${ms(b.median)} ms (spread ${(100 * spread(b)).toFixed(0)}%).`,
+        `Кадр (перестройка + ~4 луча на пиксель), медиана по кадрам (${frames}): kd ${ms(k.median)} мс (разброс ${(100 * spread(k)).toFixed(0)}%), BIH ${ms(b.median)} мс (разброс ${(100 * spread(b)).toFixed(0)}%).`));
       lines.push(t(
         `Here: BIH/kd fps ratio a) ${ratio(fps(runs.bih.primaryMs), fps(runs.kdtree.primaryMs))}, b) ${ratio(fps(runs.bih.fullMs), fps(runs.kdtree.fullMs))}; a rebuild takes ${ms(runs.kdtree.buildMs / frames)} ms (kd) vs ${ms(runs.bih.buildMs / frames)} ms (BIH). Same primary hits: ${runs.kdtree.hits === runs.bih.hits ? 'yes' : `NO (${runs.kdtree.hits} vs ${runs.bih.hits})`}.`,
         `Здесь: отношение fps BIH/kd а) ${ratio(fps(runs.bih.primaryMs), fps(runs.kdtree.primaryMs))}, б) ${ratio(fps(runs.bih.fullMs), fps(runs.kdtree.fullMs))}; перестройка занимает ${ms(runs.kdtree.buildMs / frames)} мс (kd) против ${ms(runs.bih.buildMs / frames)} мс (BIH). Первичные попадания совпали: ${runs.kdtree.hits === runs.bih.hits ? 'да' : `НЕТ (${runs.kdtree.hits} и ${runs.bih.hits})`}.`));

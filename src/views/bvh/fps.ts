@@ -1,17 +1,26 @@
 /**
  * The lecture's figure, measured here: "Virtual Ray" traced 1024x768 primary
  * rays at 20 fps on a single-core Pentium 4 (2.4 GHz). This widget traces a
- * real image with our BVH in this browser, one tile of rows per animation
- * frame so the page stays responsive, and reports the tracing time alone:
- * frames per second at the chosen resolution and million rays a second.
+ * real image with our BVH in this browser, in tiles across Web Workers (the
+ * kit's tile pool: one worker a core, the mesh and the tree in shared memory
+ * where the page is cross-origin isolated), first with ONE worker and then
+ * with all of them, and reports both: frames per second, million rays a
+ * second, and the speed-up all cores give over one.
+ *
+ * The clock runs only around the tracing (first hits, one ray a pixel): from
+ * the first band of rows sent to the last one back, the median of a few
+ * frames after a warm-up frame. Shading the picture is timed apart and shown
+ * apart; building the tree is timed in the worker that builds it.
  */
-import { BVH } from '../../core/bvh';
 import { meshBounds } from '../../core/geometry/mesh';
-import { primaryRays, rayAt } from '../../core/scenes/rays';
-import type { Ray, TriangleMesh } from '../../core/types';
+import { defaultCamera, zoomCamera, type Camera } from '../../core/measure/rays';
+import { shadeHits } from '../../core/measure/frame';
+import { mraysOf, spread, timeOnce, timeRunsAsync, type Timing } from '../../core/measure/stats';
+import type { LabConfig } from '../../core/measure/configs';
 import { torusKnot } from '../../scenes/meshes';
 import { el } from '../base/dom';
-import { t } from '../base/i18n';
+import { lang, t } from '../base/i18n';
+import { TilePool, reportedCores, type HitFrame } from '../kit/tile-pool';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 
 export const bvhFpsWidget = defineWidget({
@@ -31,95 +40,148 @@ export const bvhFpsWidget = defineWidget({
 
 interface Values { width: number; height: number; triangles: number; frames: number }
 
+/** The default BVH (binned SAH), the tree the lessons step through. */
+const CONFIG: LabConfig = { structure: 'bvh', options: {} };
+/** The camera moves closer until at least this share of the rays hit (an honest ray set: not mostly background). */
+const HIT_SHARE = 1 / 3;
+
+const num = (x: number, digits = 1) => x.toLocaleString(lang() === 'ru' ? 'ru-RU' : 'en-US', { minimumFractionDigits: digits, maximumFractionDigits: digits });
+
 class BvhFpsWidget implements Widget {
   readonly element: HTMLElement;
   private readonly canvas: HTMLCanvasElement;
-  private readonly result = el('div', { class: 'fps-result', 'data-testid': 'bvh-fps-result' });
+  private readonly result = el('div', { class: 'fps-result', 'data-testid': 'bvh-fps-result', 'aria-live': 'polite' });
+  private readonly memory = el('p', { class: 'muted', 'data-testid': 'bvh-fps-memory' });
   private readonly button: HTMLButtonElement;
-  private cancelled = false;
+  private readonly pool = new TilePool();
+  private readonly rows: { one: HTMLTableRowElement; all: HTMLTableRowElement };
+  private disposed = false;
   private running = false;
 
   constructor(private readonly v: Values, ctx: WidgetContext) {
     this.canvas = el('canvas', { width: v.width, height: v.height, class: 'fps-canvas', 'aria-label': t('The traced image', 'Оттрассированное изображение') });
     this.button = el('button', { type: 'button', class: 'button primary', 'data-testid': 'bvh-fps-run' }, t('Trace', 'Трассировать'));
     this.button.addEventListener('click', () => { void this.run(); });
+    const cores = reportedCores(), workers = this.pool.size;
     this.result.textContent = t(
-      `Press Trace: builds a BVH over a ${v.triangles.toLocaleString('en-US')}-triangle torus knot, then traces ${v.frames} frame(s) of ${v.width}x${v.height} primary rays.`,
-      `Нажмите «Трассировать»: строится BVH над узлом-тором из ${v.triangles.toLocaleString('en-US')} треугольников, затем трассируется кадров: ${v.frames}, по ${v.width}x${v.height} первичных лучей.`);
+      `Press Trace: builds a BVH over a ${v.triangles.toLocaleString('en-US')}-triangle torus knot, then traces ${v.frames} frame(s) of ${v.width}x${v.height} primary rays with one worker, and as many with ${workers} workers (this browser reports ${cores} cores).`,
+      `Нажмите «Трассировать»: строится BVH над узлом-тором из ${v.triangles.toLocaleString('ru-RU')} треугольников, затем трассируется кадров: ${v.frames}, по ${v.width}x${v.height} первичных лучей одним потоком-исполнителем и столько же — ${workers} (браузер сообщает ядер: ${cores}).`);
+    this.memory.textContent = this.pool.shared
+      ? t('Shared memory: the page is cross-origin isolated, so every worker reads the same mesh and the same tree (SharedArrayBuffer), built once.',
+        'Общая память: страница изолирована (cross-origin isolated), поэтому все потоки читают одну и ту же сетку и одно дерево (SharedArrayBuffer), построенное один раз.')
+      : t('No shared memory here: this page is not cross-origin isolated (its server does not send the COOP and COEP headers), so each worker gets its own copy of the mesh and of the tree. The answers are the same; the start is slower.',
+        'Общей памяти нет: страница не изолирована (сервер не присылает заголовки COOP и COEP), поэтому каждый поток получает свою копию сетки и дерева. Ответы те же, старт медленнее.');
+    this.memory.dataset.shared = String(this.pool.shared);
+    const row = (testId: string, label: string) => el('tr', { 'data-testid': testId }, el('th', {}, label), el('td', {}, `${v.width}x${v.height}`), el('td', {}, '—'), el('td', {}, '—'), el('td', {}, '—'));
+    this.rows = {
+      one: row('bvh-fps-one', t('our BVH, this browser, one worker', 'наш BVH, этот браузер, один поток')),
+      all: row('bvh-fps-ours', t(`our BVH, this browser, ${workers} workers`, `наш BVH, этот браузер, потоков: ${workers}`)),
+    };
     const lecture = el('table', { class: 'data-table fps-table' },
-      el('thead', {}, el('tr', {}, el('th', {}, ''), el('th', {}, t('resolution', 'разрешение')), el('th', {}, 'fps'), el('th', {}, t('M rays/s', 'млн лучей/с')))),
+      el('thead', {}, el('tr', {}, el('th', {}, ''), el('th', {}, t('resolution', 'разрешение')), el('th', {}, 'fps'), el('th', {}, t('M rays/s', 'млн лучей/с')), el('th', {}, t('speed-up', 'ускорение')))),
       el('tbody', {},
-        el('tr', {}, el('th', {}, t('"Virtual Ray", Pentium 4 2.4 GHz, one core (the lecture)', '«Virtual Ray», Pentium 4 2,4 ГГц, одно ядро (лекция)')), el('td', {}, '1024x768'), el('td', {}, '20'), el('td', {}, (1024 * 768 * 20 / 1e6).toFixed(1))),
-        el('tr', { 'data-testid': 'bvh-fps-ours' }, el('th', {}, t('our BVH, this browser, one thread', 'наш BVH, этот браузер, один поток')), el('td', {}, `${v.width}x${v.height}`), el('td', {}, '—'), el('td', {}, '—'))));
+        el('tr', {}, el('th', {}, t('"Virtual Ray", Pentium 4 2.4 GHz, one core (the lecture)', '«Virtual Ray», Pentium 4 2,4 ГГц, одно ядро (лекция)')), el('td', {}, '1024x768'), el('td', {}, '20'), el('td', {}, (1024 * 768 * 20 / 1e6).toFixed(1)), el('td', {}, '')),
+        this.rows.one, this.rows.all));
     this.element = el('div', { class: 'widget bvh-fps', 'data-widget': 'bvh-fps' },
-      el('div', { class: 'operand-row' }, this.button), this.result, lecture, this.canvas);
+      el('div', { class: 'operand-row' }, this.button), this.result, this.memory, lecture, this.canvas);
     void ctx;
   }
 
   dispose(): void {
-    this.cancelled = true;
+    this.disposed = true;
+    this.pool.dispose();
   }
 
   private async run(): Promise<void> {
     if (this.running) return;
     this.running = true;
     this.button.disabled = true;
+    delete this.element.dataset.done;
+    try {
+      await this.measure();
+    } catch (error) {
+      if (!this.disposed && (error as Error).message !== 'cancelled') this.result.textContent = t(`The tracing failed: ${(error as Error).message}`, `Трассировка не удалась: ${(error as Error).message}`);
+    } finally {
+      this.running = false;
+      if (!this.disposed) this.button.disabled = false;
+    }
+  }
+
+  private async measure(): Promise<void> {
     const { width, height, frames } = this.v;
-    this.result.textContent = t('Building the mesh and the BVH…', 'Строим модель и BVH…');
+    this.result.textContent = t('Making the mesh…', 'Создаю сетку…');
     await nextFrame();
     const mesh = torusKnot(this.v.triangles);
-    const t0 = performance.now();
-    const bvh = new BVH(mesh, { builder: 'binned' });
-    const buildMs = performance.now() - t0;
-    const rays = primaryRays(meshBounds(mesh), width, height);
-    const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
+    const triangles = mesh.indices.length / 3;
+    this.pool.useScene(`torus-knot-${this.v.triangles}`, mesh);
+    this.result.textContent = t('Building the BVH in a worker…', 'Строю BVH в потоке-исполнителе…');
+    const { buildMs, sharedTree } = await this.pool.prepare(CONFIG);
+    if (this.disposed) return;
+    const camera = await this.fitCamera(meshBounds(mesh));
+    const rays = width * height;
+    // One worker first, then all: each a warm-up frame (the JIT compiles the traversal in every worker), then the timed frames.
+    const series = async (workers: number, label: string): Promise<{ timing: Timing; frame: HitFrame }> => {
+      const last: { frame: HitFrame | null } = { frame: null };
+      let done = 0;
+      const timing = await timeRunsAsync(async () => {
+        const frame = await this.pool.traceHits(CONFIG, camera, width, height, { workers });
+        if (!frame || this.disposed) throw new Error('cancelled');
+        last.frame = frame;
+        this.result.textContent = done === 0
+          ? t(`${label}: warm-up frame traced…`, `${label}: разогревочный кадр оттрассирован…`)
+          : t(`${label}: frame ${done} of ${frames} traced…`, `${label}: оттрассировано кадров ${done} из ${frames}…`);
+        done++;
+        return frame.wallMs;
+      }, { warmup: 1, runs: frames });
+      return { timing, frame: last.frame! };
+    };
+    const one = await series(1, t('one worker', 'один поток'));
+    const all = await series(this.pool.size, t(`${this.pool.size} workers`, `потоков: ${this.pool.size}`));
+    // Shading: the face normal's grey a pixel, on the page, timed apart from the tracing.
     const g = this.canvas.getContext('2d')!;
     const image = g.createImageData(width, height);
-    let traceMs = 0;
-    for (let frame = 0; frame < frames && !this.cancelled; frame++) {
-      // Rows in tiles, yielding between them: the clock runs only while rays are traced.
-      for (let y0 = 0; y0 < height && !this.cancelled; y0 += 32) {
-        const y1 = Math.min(height, y0 + 32);
-        const start = performance.now();
-        for (let y = y0; y < y1; y++) for (let x = 0; x < width; x++) {
-          const hit = bvh.intersect(rayAt(rays, y * width + x, ray));
-          shade(image.data, 4 * (y * width + x), hit ? normalLight(mesh, hit.triangle) : -1);
-        }
-        traceMs += performance.now() - start;
-        g.putImageData(image, 0, 0);
-        this.result.textContent = t(`Frame ${frame + 1} of ${frames}: row ${y1} of ${height}…`, `Кадр ${frame + 1} из ${frames}: строка ${y1} из ${height}…`);
-        await nextFrame();
-      }
-    }
-    if (this.cancelled) return;
-    const msPerFrame = traceMs / frames;
-    const fps = 1000 / msPerFrame, mrays = (width * height) / (msPerFrame / 1000) / 1e6;
-    const row = this.element.querySelector('[data-testid="bvh-fps-ours"]')!;
-    row.children[2].textContent = fps.toFixed(1);
-    row.children[3].textContent = mrays.toFixed(1);
-    this.result.textContent = t(
-      `BVH built in ${buildMs.toFixed(0)} ms over ${(mesh.indices.length / 3).toLocaleString('en-US')} triangles; ${msPerFrame.toFixed(0)} ms of tracing a frame: ${fps.toFixed(1)} fps, ${mrays.toFixed(2)} M rays/s. At 1024x768 that rate would give ${(mrays * 1e6 / (1024 * 768)).toFixed(1)} fps.`,
-      `BVH построен за ${buildMs.toFixed(0)} мс над ${(mesh.indices.length / 3).toLocaleString('en-US')} треугольниками; трассировка кадра ${msPerFrame.toFixed(0)} мс: ${fps.toFixed(1)} кадров/с, ${mrays.toFixed(2)} млн лучей/с. При 1024x768 это дало бы ${(mrays * 1e6 / (1024 * 768)).toFixed(1)} кадров/с.`);
-    this.button.disabled = false;
-    this.running = false;
+    const shading = timeOnce(() => shadeHits(mesh, all.frame.triangle, image.data));
+    g.putImageData(image, 0, 0);
+    this.report(one.timing, all.timing, rays, triangles, buildMs, sharedTree, all.frame.hits / rays, shading.ms);
+    this.element.dataset.done = 'true';
   }
-}
 
-/** Lambert-like grey from the triangle's face normal and a fixed light; -1 is the background. */
-function normalLight(mesh: TriangleMesh, tri: number): number {
-  const p = mesh.positions, i = mesh.indices;
-  const a = 3 * i[3 * tri], b = 3 * i[3 * tri + 1], c = 3 * i[3 * tri + 2];
-  const ux = p[b] - p[a], uy = p[b + 1] - p[a + 1], uz = p[b + 2] - p[a + 2];
-  const vx = p[c] - p[a], vy = p[c + 1] - p[a + 1], vz = p[c + 2] - p[a + 2];
-  const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-  const len = Math.hypot(nx, ny, nz) || 1;
-  return Math.abs((nx * 0.4 + ny * 0.8 + nz * 0.45) / len);
-}
+  /** Closer until a third of a small probe image hits (at most ten steps), as the lab fits its camera. */
+  private async fitCamera(bounds: Parameters<typeof defaultCamera>[0]): Promise<Camera> {
+    let camera = defaultCamera(bounds);
+    for (let step = 0; step < 10; step++) {
+      const probe = await this.pool.traceHits(CONFIG, camera, 48, 36);
+      if (!probe || this.disposed) throw new Error('cancelled');
+      if (probe.hits / (48 * 36) >= HIT_SHARE) break;
+      camera = zoomCamera(camera, 0.7);
+    }
+    return camera;
+  }
 
-function shade(data: Uint8ClampedArray, k: number, light: number): void {
-  if (light < 0) { data[k] = 16; data[k + 1] = 20; data[k + 2] = 29; data[k + 3] = 255; return; }
-  const v = 40 + 200 * light;
-  data[k] = v * 0.75; data[k + 1] = v * 0.85; data[k + 2] = v; data[k + 3] = 255;
+  private report(one: Timing, all: Timing, rays: number, triangles: number, buildMs: number, sharedTree: boolean, hitShare: number, shadeMs: number): void {
+    const fill = (row: HTMLTableRowElement, timing: Timing, speedUp: number) => {
+      const mrays = mraysOf(rays, timing).median;
+      row.children[2].textContent = (1000 / timing.median).toFixed(1);
+      row.children[3].textContent = mrays.toFixed(2);
+      row.children[4].textContent = `${speedUp.toFixed(2)}×`;
+    };
+    const speedUp = one.median / all.median;
+    fill(this.rows.one, one, 1);
+    fill(this.rows.all, all, speedUp);
+    this.rows.all.dataset.speedUp = speedUp.toFixed(3);
+    const workers = this.pool.size, cores = reportedCores(), started = this.pool.started;
+    const allMrays = mraysOf(rays, all).median;
+    const at1024 = (allMrays * 1e6) / (1024 * 768);
+    this.result.textContent = t(
+      `BVH built once in ${buildMs.toFixed(0)} ms (in a worker) over ${triangles.toLocaleString('en-US')} triangles${!sharedTree ? '' : this.pool.shared ? ', shared by every worker' : ', copied to every worker'}; ${(100 * hitShare).toFixed(0)}% of the rays hit. `
+        + `Tracing only (first hits), median of ${all.runs} frame(s): one worker ${one.median.toFixed(0)} ms a frame (spread ${(100 * spread(one)).toFixed(0)}%), `
+        + `${workers} workers ${all.median.toFixed(0)} ms (spread ${(100 * spread(all)).toFixed(0)}%): ${(1000 / all.median).toFixed(1)} fps, ${allMrays.toFixed(2)} M rays/s, ${speedUp.toFixed(2)}× one worker. `
+        + `Cores reported by the browser: ${cores}; workers started: ${started}. Shading the picture on the page took ${shadeMs.toFixed(1)} ms more, not counted above. At 1024x768 this rate would give ${at1024.toFixed(1)} fps.`,
+      `BVH построен один раз за ${buildMs.toFixed(0)} мс (в потоке-исполнителе) над ${triangles.toLocaleString('ru-RU')} треугольниками${!sharedTree ? '' : this.pool.shared ? ', общий для всех потоков' : ', скопирован в каждый поток'}; попадает ${(100 * hitShare).toFixed(0)}% лучей. `
+        + `Только трассировка (первые попадания), медиана по кадрам (${all.runs}): один поток — ${one.median.toFixed(0)} мс на кадр (разброс ${(100 * spread(one)).toFixed(0)}%), `
+        + `потоков ${workers} — ${all.median.toFixed(0)} мс (разброс ${(100 * spread(all)).toFixed(0)}%): ${num(1000 / all.median)} fps, ${num(allMrays, 2)} M rays/s (млн лучей/с); ускорение относительно одного потока: ${num(speedUp, 2)}×. `
+        + `Ядер по данным браузера: ${cores}; запущено потоков: ${started}. Закраска изображения на странице заняла ещё ${num(shadeMs)} мс, выше она не учтена. При 1024x768 такая скорость дала бы ${num(at1024)} кадров/с.`);
+  }
 }
 
 function nextFrame(): Promise<void> {

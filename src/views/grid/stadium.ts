@@ -4,11 +4,14 @@
  * lambda * N cells evenly over the room, so the teapot falls into a handful
  * of cells; the octree and the kd-tree subdivide only where the triangles are.
  * Each structure comes from the core's accelerators registry; the numbers are
- * real measurements (build time, stats().bytes, ms per 1000 rays at the teapot).
+ * real measurements (build time, stats().bytes, ms per 1000 rays at the teapot),
+ * timed by src/core/measure as the bench's grid suite is.
  */
 import { accelerators } from '../../core/accelerators';
-import { primaryRays, rayAt, type RaySet } from '../../core/scenes/rays';
-import type { Ray, RayAccelerator, StructureStats } from '../../core/types';
+import { primaryRays, type RaySet } from '../../core/scenes/rays';
+import { firstHitRate } from '../../core/measure/workloads';
+import { timeOnce } from '../../core/measure/stats';
+import type { RayAccelerator, StructureStats } from '../../core/types';
 import { teapotInStadium, type StadiumScene } from '../../scenes/stadium';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
@@ -90,7 +93,7 @@ class GridStadiumWidget implements Widget {
     this.table.replaceChildren(el('table', { class: 'data-table' },
       el('thead', {}, el('tr', {}, ...head.map((h) => el('th', { scope: 'col' }, h)))),
       el('tbody', {}, ...results.map((r) => el('tr', { 'data-testid': 'stadium-row', 'data-structure': r.name },
-        el('th', { scope: 'row' }, r.name),
+        el('th', { scope: 'row' }, structureName(r.name)),
         el('td', {}, r.buildMs.toFixed(1)),
         el('td', {}, (r.stats.bytes / 1024).toFixed(1)),
         el('td', {}, String(r.stats.nodes)),
@@ -112,23 +115,19 @@ class GridStadiumWidget implements Widget {
   }
 }
 
+/**
+ * One structure, measured as the bench's grid suite measures it (core/measure's
+ * firstHitRate): the build timed once, then a warm-up pass and timed passes for
+ * at least 120 ms, the median pass; triangle tests a ray from the counters of one
+ * more pass (a count, not a clock).
+ */
 function measure(name: Name, scene: StadiumScene, rays: RaySet): Measured {
-  const t0 = performance.now();
-  const acc: RayAccelerator = accelerators[name](scene.mesh);
-  const buildMs = performance.now() - t0;
-  const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
-  const pass = () => {
-    let hits = 0;
-    for (let i = 0; i < rays.count; i++) if (acc.intersect(rayAt(rays, i, ray))) hits++;
-    return hits;
-  };
-  // The first pass warms up, counts the hits, and counts the work: triangle tests a ray (a counter, not a clock).
-  acc.resetCounters();
-  const hits = pass();
-  const testsPerRay = acc.counters().trianglesTested / rays.count;
-  const start = performance.now();
-  let done = 0;
-  while (done === 0 || performance.now() - start < 120) { pass(); done += rays.count; }
-  const ms = performance.now() - start;
-  return { name, buildMs, stats: acc.stats(), msPer1000: (ms / done) * 1000, hits, rays: rays.count, testsPerRay };
+  const { value: acc, ms: buildMs } = timeOnce((): RayAccelerator => accelerators[name](scene.mesh));
+  const rate = firstHitRate(acc, rays, { minMs: 120 });
+  return { name, buildMs, stats: acc.stats(), msPer1000: (rate.passMs.median / rays.count) * 1000, hits: rate.hits, rays: rays.count, testsPerRay: rate.trianglesPerRay };
+}
+
+/** A structure's name in the table, in the interface's language. */
+function structureName(name: string): string {
+  return name === 'grid' ? t('grid', 'сетка') : name === 'octree' ? t('octree', 'октодерево') : name === 'kdtree' ? t('kd-tree', 'kd-дерево') : name;
 }

@@ -6,10 +6,6 @@
  * be interrupted half way otherwise), and the next request starts a fresh one.
  */
 import type { FromWorker, SceneSource, ToWorker } from './protocol';
-import type { Tile } from '../../core/measure/frame';
-import type { LabConfig } from '../../core/measure/configs';
-import type { Camera } from '../../core/measure/rays';
-import type { Vec3 } from '../../core/types';
 
 type Request = ToWorker extends infer T ? (T extends { job: number } ? Omit<T, 'job'> : never) : never;
 
@@ -73,55 +69,5 @@ export class LabWorker {
     const cancelled = new Error('cancelled');
     for (const w of this.pending.values()) w.reject(cancelled);
     this.pending.clear();
-  }
-}
-
-export interface FrameRequest {
-  config: LabConfig;
-  camera: Camera;
-  width: number;
-  height: number;
-  light: Vec3;
-}
-
-/**
- * Frames traced in tiles across a pool of workers, one a core: each worker
- * takes the next band of rows as soon as it is free, so a slow tile does not
- * hold the others up. Tiles arrive in any order; onTile places them.
- */
-export class FramePool {
-  readonly workers: LabWorker[];
-  private generation = 0;
-
-  constructor(size = Math.max(1, Math.min(8, (typeof navigator !== 'undefined' && navigator.hardwareConcurrency) || 2))) {
-    this.workers = Array.from({ length: size }, () => new LabWorker());
-  }
-
-  async trace(key: string, source: SceneSource, req: FrameRequest, onTile: (tile: Tile, done: number, total: number) => void, rowsPerTile = 8): Promise<boolean> {
-    const generation = ++this.generation;
-    const bands: [number, number][] = [];
-    for (let y = 0; y < req.height; y += rowsPerTile) bands.push([y, Math.min(req.height, y + rowsPerTile)]);
-    let next = 0, done = 0;
-    const run = async (w: LabWorker) => {
-      await w.useScene(key, source);
-      while (next < bands.length && generation === this.generation) {
-        const [y0, y1] = bands[next++];
-        const m = await w.request({ type: 'tile', ...req, y0, y1 });
-        if (generation !== this.generation) return;
-        if (m.type === 'tile') onTile(m.tile, ++done, bands.length);
-      }
-    };
-    await Promise.all(this.workers.map(run));
-    return generation === this.generation;
-  }
-
-  /** Forgets the frame in progress (its remaining tiles are not sent; those under way are dropped). */
-  cancel(): void {
-    this.generation++;
-  }
-
-  dispose(): void {
-    this.cancel();
-    for (const w of this.workers) w.terminate();
   }
 }

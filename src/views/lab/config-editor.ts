@@ -2,13 +2,18 @@
  * Adding a configuration: a structure of the lab, then one field per option
  * of its schema (an enum is a drop-down, a number a number field with its
  * range, a boolean a drop-down of true and false), each with the schema's own
- * words as its tooltip. Nothing is typed per structure here: a new option in
+ * words as its tooltip (`doc`, or `docRu` when the page speaks Russian). Nothing is typed per structure here: a new option in
  * a schema is a new field.
  */
 import { el } from '../base/dom';
 import { lang, t } from '../base/i18n';
 import { LAB_STRUCTURES, LAB_STRUCTURE_NAMES, normalizeConfig, optionSpecs, type LabConfig } from '../../core/measure/configs';
 import type { OptionSpec } from '../../core/options';
+
+/** An option's meaning in the page's language: the schema's `docRu` in Russian, its `doc` where no Russian is written. */
+export function optionDoc(spec: OptionSpec): string {
+  return lang() === 'ru' && spec.docRu ? spec.docRu : spec.doc;
+}
 
 export class ConfigEditor {
   readonly element: HTMLElement;
@@ -45,7 +50,8 @@ export class ConfigEditor {
         input = el('select', { 'aria-label': option, 'data-testid': testId },
           ...values.map((v) => el('option', { value: v, selected: v === String(spec.default) }, v === String(spec.default) ? `${v} ${t('(default)', '(по умолчанию)')}` : v)));
       } else {
-        const placeholder = spec.default === undefined ? (spec.defaultText ?? t('from the scene', 'по сцене')) : String(spec.default);
+        const defaultText = lang() === 'ru' ? (spec.defaultTextRu ?? spec.defaultText) : spec.defaultText;
+        const placeholder = spec.default === undefined ? (defaultText ?? t('from the scene', 'по сцене')) : String(spec.default);
         input = el('input', {
           type: 'number', 'aria-label': option, 'data-testid': testId, placeholder,
           min: spec.min === -Infinity ? undefined : spec.min, max: spec.max === Infinity ? undefined : spec.max,
@@ -54,8 +60,8 @@ export class ConfigEditor {
       }
       this.inputs.push({ name: option, spec, input });
       const range = spec.type === 'integer' || spec.type === 'number' ? ` [${spec.min} .. ${spec.max === Infinity ? '∞' : spec.max}]` : '';
-      // The schema's meaning is in English (one table for code, docs and UI); the field names are the API's own.
-      return el('label', { class: 'operand lab-field', title: spec.doc + range }, el('span', {}, el('code', {}, option)), input);
+      // The schema says what each option means in both languages (one table for code, docs and UI); the field names are the API's own.
+      return el('label', { class: 'operand lab-field', title: optionDoc(spec) + range, 'data-option': option }, el('span', {}, el('code', {}, option)), input);
     });
     this.fields.replaceChildren(...fields);
     const hasTest = optionSpecs(name).some(([option]) => option === 'triangleTest');

@@ -5,7 +5,9 @@
  * The page only arranges and draws. The measuring (core/measure, shared with
  * `npm run bench -- lab`) runs in one worker, configuration after
  * configuration, so their timings do not compete; the pictures are traced in
- * tiles by a pool of workers, one a core, after the measuring; a dropped file
+ * tiles by the kit's tile pool (src/views/kit/tile-pool.ts: one worker a core,
+ * the mesh and a BVH in shared memory where the page is cross-origin
+ * isolated), after the measuring; a dropped file
  * is parsed in a worker of its own. The link holds the scene, the
  * configurations and the camera.
  */
@@ -20,7 +22,8 @@ import { LAB_TABLES, labCells, labCsv, type LabColumn } from '../../core/measure
 import { checkCamera, orbitCamera, zoomCamera, type Camera } from '../../core/measure/rays';
 import type { TriangleMesh } from '../../core/types';
 import { LAB_SCENES, labScene } from './scenes';
-import { FramePool, LabWorker } from './client';
+import { LabWorker } from './client';
+import { TilePool } from '../kit/tile-pool';
 import type { SceneInfo, SceneSource } from './protocol';
 import { ParetoPlot, type PlotPoint } from './plots';
 import { Pictures } from './pictures';
@@ -123,7 +126,9 @@ const num = (x: number) => x.toLocaleString(lang() === 'ru' ? 'ru-RU' : 'en-US')
 export class LabView {
   readonly element: HTMLElement;
   private readonly measurer = new LabWorker();
-  private readonly pool = new FramePool();
+  private readonly pool = new TilePool();
+  /** The mesh the tile pool traces, by scene key (from the measuring worker, or the user's own). */
+  private poolMesh: { key: string; mesh: TriangleMesh } | null = null;
   private loader: LabWorker | null = null;
   private info: SceneInfo | null = null;
   private rows: LabRow[] = [];
@@ -296,6 +301,7 @@ export class LabView {
     this.resizer?.disconnect();
     for (const p of this.plots) p.dispose();
     clearTimeout(this.pictureTimer);
+    if (this.answerTimer !== null) clearTimeout(this.answerTimer);
   }
 
   // ---------------------------------------------------------------- scene
@@ -440,7 +446,11 @@ export class LabView {
       this.progress.value = 1;
       session.results.set(this.cacheKey(), { info: this.info, rows: [...this.rows] });
       this.status.textContent = t(`Done: ${configs.length} configuration(s) measured on ${num(this.info.triangles)} triangles.`, `Готово: измерено конфигураций — ${configs.length}, треугольников ${num(this.info.triangles)}.`);
+      // The answer and the plots are drawn in tasks queued before this one: done means they are on the page.
+      await nextTask();
+      if (this.disposed) return;
       this.element.dataset.done = 'true';
+      await nextTask();
       void this.tracePictures();
     } catch (error) {
       if (this.disposed) return;
@@ -471,40 +481,64 @@ export class LabView {
     return this.info ? { width: this.info.width, height: this.info.height, primaryRays: this.info.primaryRays, shadowRays: this.info.shadowRays } : null;
   }
 
+  /**
+   * The results, in pieces: the tables now, the answer in a task of its own,
+   * the plots each in theirs (plots.ts), so a row arriving never holds the
+   * page for long (the lab must stay responsive while it measures).
+   */
   private renderResults(): void {
     this.renderTable();
-    this.renderAnswer();
     this.renderPlots();
+    this.answerTimer ??= setTimeout(() => { this.answerTimer = null; this.renderAnswer(); }, 0);
   }
+
+  private answerTimer: ReturnType<typeof setTimeout> | null = null;
 
   private renderTable(): void {
     for (const { spec, table } of this.tables) this.fillTable(table, spec.columns, spec.id);
   }
 
+  /**
+   * A table of the rows so far. A row is made once (a measured row does not
+   * change) and kept, so the row that just arrived is the only one built: a
+   * long table does not make each new row slower to show.
+   */
   private fillTable(table: HTMLTableElement, columns: LabColumn[], id: string): void {
     const l = lang();
-    const head = el('thead', {}, el('tr', {}, ...columns.map((c) => el('th', { scope: 'col', title: c.doc[l] }, c[l]))));
-    const body = el('tbody', {}, ...this.rows.map((row) => {
-      const tr = el('tr', { 'data-testid': `lab-row-${id}`, 'data-config': row.id, class: row.id === this.state.pick ? 'picked' : '', tabindex: 0 });
-      if (row.error !== null) {
-        tr.append(el('th', { scope: 'row' }, row.label), el('td', { colspan: columns.length - 1, class: 'bad lab-row-error' }, labCells(row, l, columns)[1]));
-      } else {
-        labCells(row, l, columns).forEach((cell, i) => {
-          const key = columns[i].key;
-          // A count of wrong answers above zero is marked (the part before " / " is the count).
-          const bad = ['missed', 'extra', 'wrongTriangle', 'occlusion', 'holes'].includes(key) && /[1-9]/.test(cell.split(' / ')[0]);
-          tr.append(i === 0 ? el('th', { scope: 'row' }, cell) : el('td', { class: bad ? 'bad' : '' }, cell));
-        });
-        tr.dataset.wrong = String(wrongAnswers(row));
-      }
-      tr.addEventListener('click', () => this.pick(row.id));
-      tr.addEventListener('keydown', (e) => { if (e.key === 'Enter') this.pick(row.id); });
+    if (!table.tHead) table.append(el('thead', {}, el('tr', {}, ...columns.map((c) => el('th', { scope: 'col', title: c.doc[l] }, c[l])))));
+    const body = table.tBodies[0] ?? table.appendChild(el('tbody', {}));
+    const rows = this.rows.map((row) => {
+      let made = this.rowElements.get(row);
+      if (!made) this.rowElements.set(row, made = new Map());
+      let tr = made.get(id);
+      if (!tr) made.set(id, tr = this.tableRow(row, columns, id));
+      tr.className = row.id === this.state.pick ? 'picked' : '';
       return tr;
-    }));
-    if (this.rows.length === 0) {
-      body.append(el('tr', {}, el('td', { colspan: columns.length, class: 'muted lab-empty' }, t('No measurements yet.', 'Измерений пока нет.'))));
+    });
+    if (rows.length === 0) body.replaceChildren(el('tr', {}, el('td', { colspan: columns.length, class: 'muted lab-empty' }, t('No measurements yet.', 'Измерений пока нет.'))));
+    else body.replaceChildren(...rows);
+  }
+
+  /** The rows made so far, by measured row and table. */
+  private readonly rowElements = new WeakMap<LabRow, Map<string, HTMLTableRowElement>>();
+
+  private tableRow(row: LabRow, columns: LabColumn[], id: string): HTMLTableRowElement {
+    const l = lang();
+    const tr = el('tr', { 'data-testid': `lab-row-${id}`, 'data-config': row.id, tabindex: 0 });
+    if (row.error !== null) {
+      tr.append(el('th', { scope: 'row' }, row.label), el('td', { colspan: columns.length - 1, class: 'bad lab-row-error' }, labCells(row, l, columns)[1]));
+    } else {
+      labCells(row, l, columns).forEach((cell, i) => {
+        const key = columns[i].key;
+        // A count of wrong answers above zero is marked (the part before " / " is the count).
+        const bad = ['missed', 'extra', 'wrongTriangle', 'occlusion', 'holes'].includes(key) && /[1-9]/.test(cell.split(' / ')[0]);
+        tr.append(i === 0 ? el('th', { scope: 'row' }, cell) : el('td', { class: bad ? 'bad' : '' }, cell));
+      });
+      tr.dataset.wrong = String(wrongAnswers(row));
     }
-    table.replaceChildren(head, body);
+    tr.addEventListener('click', () => this.pick(row.id));
+    tr.addEventListener('keydown', (e) => { if (e.key === 'Enter') this.pick(row.id); });
+    return tr;
   }
 
   private renderAnswer(): void {
@@ -558,20 +592,40 @@ export class LabView {
     const light = this.info?.light;
     if (!light) return;
     this.pictures.begin(row.label, width, height);
-    const workers = this.pool.workers.length;
-    this.pictureStatus.textContent = t(`Tracing ${row.label} in ${workers} worker(s)…`, `Трассирую ${row.label} в ${workers} потоках…`);
+    const workers = this.pool.size;
+    const memory = this.pool.shared
+      ? t('shared memory', 'общая память')
+      : t('copies: this page is not cross-origin isolated, so the workers cannot share memory', 'копии: страница не изолирована (cross-origin isolated), общей памяти у потоков нет');
+    this.pictureStatus.dataset.shared = String(this.pool.shared);
+    this.pictureStatus.textContent = t(`Tracing ${row.label} in ${workers} worker(s) (${memory})…`, `Трассирую ${row.label} в ${workers} потоках (${memory})…`);
     const started = performance.now();
     try {
-      const complete = await this.pool.trace(key, source, { config, camera: this.state.camera, width, height, light }, (tile) => this.pictures.addTile(tile));
+      this.pool.useScene(key, await this.meshOf(key, source));
+      const complete = await this.pool.traceLab(config, this.state.camera, width, height, light, (tile) => this.pictures.addTile(tile));
       if (!complete || this.disposed) return;
       this.pictures.finish();
       const ms = performance.now() - started;
       const stale = this.measuredCamera !== null && this.measuredCamera !== fmtCamera(this.state.camera);
-      this.pictureStatus.textContent = t(`${width}×${height} in ${ms.toFixed(0)} ms on ${workers} worker(s).`, `${width}×${height} за ${ms.toFixed(0)} мс в ${workers} потоках.`)
+      this.pictureStatus.textContent = t(`${width}×${height} in ${ms.toFixed(0)} ms on ${workers} worker(s) (${memory}).`, `${width}×${height} за ${ms.toFixed(0)} мс в ${workers} потоках (${memory}).`)
         + (stale ? t(' The table was measured from another camera: press Run to measure this view.', ' Таблица измерена с другой камеры: нажмите «Запуск», чтобы измерить этот вид.') : '');
     } catch (error) {
       if (!this.disposed && (error as Error).message !== 'cancelled') this.pictureStatus.textContent = t(`The pictures failed: ${(error as Error).message}`, `Изображения не получились: ${(error as Error).message}`);
     }
+  }
+
+  /** The scene's mesh for the tile pool: the user's own, or the one the measuring worker made (shared, or a copy of it). */
+  private async meshOf(key: string, source: SceneSource): Promise<TriangleMesh> {
+    if (this.poolMesh?.key === key) return this.poolMesh.mesh;
+    let mesh: TriangleMesh;
+    if (source.kind === 'mesh') mesh = source.mesh;
+    else {
+      await this.measurer.useScene(key, source);
+      const m = await this.measurer.request({ type: 'mesh' });
+      if (m.type !== 'mesh') throw new Error('the measuring worker did not send the mesh');
+      mesh = m.mesh;
+    }
+    this.poolMesh = { key, mesh };
+    return mesh;
   }
 
   private moveCamera(camera: Camera): void {
@@ -631,4 +685,9 @@ export class LabView {
     a.remove();
     setTimeout(() => URL.revokeObjectURL(url), 1000);
   }
+}
+
+/** Lets the tasks queued so far run (a setTimeout 0: timers run in the order they were set). */
+function nextTask(): Promise<void> {
+  return new Promise((resolve) => setTimeout(resolve, 0));
 }

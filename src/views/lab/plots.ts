@@ -3,6 +3,11 @@
  * front (core/measure/pareto.ts) joined by a line and drawn larger; a click
  * on a point picks that configuration (its pictures open). Smaller x and
  * larger y are better, so the front runs along the upper left.
+ *
+ * The page must stay responsive while rows arrive (no task over 100 ms), so
+ * update() only takes the numbers; the drawing waits for a task of its own
+ * (one a plot, several updates drawn once), and the uPlot instance is kept
+ * and given new data instead of being made again (making one lays out its DOM).
  */
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
@@ -36,6 +41,9 @@ export class ParetoPlot {
   private front: string[] = [];
   private selected: string | null = null;
   private width = 300;
+  /** What the drawn plot shows: the points sorted by x, their x as drawn, the front. */
+  private shown: { sorted: PlotPoint[]; xs: number[]; onFront: Set<string> } = { sorted: [], xs: [], onFront: new Set() };
+  private drawTimer: ReturnType<typeof setTimeout> | null = null;
 
   constructor(private readonly spec: PlotSpec, private readonly onPick: (id: string) => void) {
     this.body = el('div', { class: 'lab-plot-body' });
@@ -52,28 +60,52 @@ export class ParetoPlot {
     this.caption.textContent = this.points.length ? frontLabel(this.front.map((id) => byId.get(id)!.label)) : '';
     this.element.dataset.points = String(this.points.length);
     this.element.dataset.front = this.front.join(' ');
-    this.draw();
+    this.drawSoon();
+  }
+
+  /** Draws in a task of its own, once for any number of updates before it. */
+  private drawSoon(): void {
+    if (this.drawTimer !== null) return;
+    this.drawTimer = setTimeout(() => { this.drawTimer = null; this.draw(); }, 0);
   }
 
   resize(width: number): void {
     const w = Math.max(240, Math.floor(width));
     if (Math.abs(w - this.width) < 4) return;
     this.width = w;
-    this.draw();
+    // A new width is a new plot.
+    this.plot?.destroy();
+    this.plot = null;
+    this.drawSoon();
   }
 
   private draw(): void {
-    this.plot?.destroy();
-    this.plot = null;
-    this.body.replaceChildren();
-    if (this.points.length === 0) return;
+    if (this.points.length === 0) {
+      this.plot?.destroy();
+      this.plot = null;
+      this.body.replaceChildren();
+      return;
+    }
     const sorted = [...this.points].sort((a, b) => a.x - b.x);
     const onFront = new Set(this.front);
     const floor = this.spec.xScale === 'log' ? 1e-3 : 0;
     const xs = sorted.map((p) => Math.max(floor, p.x));
     const lo = xs[0], hi = xs[xs.length - 1];
+    this.shown = { sorted, xs, onFront };
     const data: uPlot.AlignedData = [xs, sorted.map((p) => p.y), sorted.map((p) => (onFront.has(p.id) ? p.y : null))];
+    if (this.plot) this.plot.setData(data);
+    else this.plot = this.makePlot(data);
+    // The x range set by hand (uPlot cannot autorange points that all share one x, e.g. no wrong answers anywhere):
+    // whole decades on a log axis, from 0 on an asinh one. Setting it redraws.
+    this.plot.setScale('x', this.spec.xScale === 'log'
+      ? { min: 10 ** Math.floor(Math.log10(lo)), max: 10 ** Math.max(Math.ceil(Math.log10(hi)), Math.floor(Math.log10(lo)) + 1) }
+      : { min: Math.min(0, lo), max: hi > 0 ? hi * 1.5 : 1 });
+  }
+
+  /** The uPlot instance, made once a width: its hooks and its click read what is shown now. */
+  private makePlot(data: uPlot.AlignedData): uPlot {
     const labels = (u: uPlot) => {
+      const { sorted, xs, onFront } = this.shown;
       // Where each point is, in CSS pixels of the plotting area (for tests, and for a reader of the DOM).
       this.element.dataset.positions = JSON.stringify(Object.fromEntries(sorted.map((p, i) => [p.id, [Math.round(u.valToPos(xs[i], 'x')), Math.round(u.valToPos(p.y, 'y'))]])));
       const ctx = u.ctx;
@@ -118,25 +150,22 @@ export class ParetoPlot {
       ],
       hooks: { draw: [labels] },
     };
-    this.plot = new uPlot(options, data, this.body);
-    // The x range set by hand (uPlot cannot autorange points that all share one x, e.g. no wrong answers anywhere):
-    // whole decades on a log axis, from 0 on an asinh one.
-    this.plot.setScale('x', this.spec.xScale === 'log'
-      ? { min: 10 ** Math.floor(Math.log10(lo)), max: 10 ** Math.max(Math.ceil(Math.log10(hi)), Math.floor(Math.log10(lo)) + 1) }
-      : { min: Math.min(0, lo), max: hi > 0 ? hi * 1.5 : 1 });
-    this.plot.over.addEventListener('click', (event: MouseEvent) => {
-      const u = this.plot!;
+    this.body.replaceChildren();
+    const plot = new uPlot(options, data, this.body);
+    plot.over.addEventListener('click', (event: MouseEvent) => {
+      const { sorted, xs } = this.shown;
       // The click in CSS pixels of the plotting area, where valToPos measures too.
-      const rect = u.over.getBoundingClientRect();
+      const rect = plot.over.getBoundingClientRect();
       const cx = event.clientX - rect.left, cy = event.clientY - rect.top;
       let best: PlotPoint | null = null, bestD = 14;
       sorted.forEach((p, i) => {
-        const d = Math.hypot(u.valToPos(xs[i], 'x') - cx, u.valToPos(p.y, 'y') - cy);
+        const d = Math.hypot(plot.valToPos(xs[i], 'x') - cx, plot.valToPos(p.y, 'y') - cy);
         if (d < bestD) { best = p; bestD = d; }
       });
       if (best) this.onPick((best as PlotPoint).id);
     });
-    this.plot.over.style.cursor = 'pointer';
+    plot.over.style.cursor = 'pointer';
+    return plot;
   }
 
   /** Where a point is drawn, in CSS pixels of the page (for tests and keyboard users: null if not drawn). */
@@ -149,6 +178,8 @@ export class ParetoPlot {
   }
 
   dispose(): void {
+    if (this.drawTimer !== null) clearTimeout(this.drawTimer);
+    this.drawTimer = null;
     this.plot?.destroy();
     this.plot = null;
   }

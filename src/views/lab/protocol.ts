@@ -4,11 +4,10 @@
  * and a test can read them. Every request names a job; every answer repeats
  * it, so answers to a cancelled job are recognised and dropped.
  */
-import type { AABB, TriangleMesh, Vec3 } from '../../core/types';
+import type { AABB, TriangleMesh } from '../../core/types';
 import type { Camera } from '../../core/measure/rays';
 import type { LabRow, LabScene, MeasureSettings } from '../../core/measure/measure';
 import type { LabConfig } from '../../core/measure/configs';
-import type { Tile } from '../../core/measure/frame';
 import type { LoadLimits, MeshFormat } from './loaders';
 
 /** A scene: a bundled one by id (the worker makes it), or the user's mesh itself. */
@@ -29,7 +28,8 @@ export type ToWorker =
   | { type: 'scene'; job: number; key: string; source: SceneSource }
   | { type: 'prepare'; job: number; camera: Camera | null; width: number; height: number }
   | { type: 'measure'; job: number; config: LabConfig; settings: MeasureSettings }
-  | { type: 'tile'; job: number; config: LabConfig; camera: Camera; width: number; height: number; y0: number; y1: number; light: Vec3 }
+  /** The scene's mesh, for the tile pool (shared memory where the page is cross-origin isolated, else a copy). */
+  | { type: 'mesh'; job: number }
   | { type: 'load'; job: number; file: Blob; name: string; limits?: LoadLimits };
 
 export type FromWorker =
@@ -37,6 +37,6 @@ export type FromWorker =
   | { type: 'prepared'; job: number; info: SceneInfo }
   | { type: 'progress'; job: number; fraction: number; phase: string }
   | { type: 'row'; job: number; row: LabRow }
-  | { type: 'tile'; job: number; tile: Tile }
+  | { type: 'mesh'; job: number; key: string; mesh: TriangleMesh }
   | { type: 'loaded'; job: number; name: string; format: MeshFormat; mesh: TriangleMesh; triangles: number; vertices: number; notes: string[] }
   | { type: 'error'; job: number; message: string };

@@ -1,16 +1,15 @@
 /**
  * The lab's worker: everything that takes time runs here, so the page stays
  * responsive. One worker measures configurations one after another (so
- * their timings do not compete); a pool of them traces the pictures in
- * tiles, one pool worker a core; a short-lived one parses a dropped file.
- * Each keeps its scene, the exact reference and the structures it built, so
- * the next tile or configuration starts at once.
+ * their timings do not compete); a short-lived one parses a dropped file.
+ * The pictures are traced by the kit's tile pool (src/views/kit/tile-pool.ts),
+ * which gets the scene's mesh from here: made once, in shared memory where
+ * the page is cross-origin isolated, so the pool's workers read these bytes.
  */
-import type { AABB, RayAccelerator, TriangleMesh } from '../../core/types';
+import type { AABB, TriangleMesh } from '../../core/types';
 import { prepareScene, measureConfig, type LabScene } from '../../core/measure/measure';
-import { ExactReference } from '../../core/measure/reference';
-import { buildConfig, configKey, configLabel, labBuild } from '../../core/measure/configs';
-import { traceTile } from '../../core/measure/frame';
+import { configKey, configLabel, labBuild } from '../../core/measure/configs';
+import { canShareMemory, shareMesh, sharedMemory } from '../../core/measure/shared';
 import { meshBounds } from '../../core/geometry/mesh';
 import { validateMesh } from '../../core/geometry/validate';
 import { loadMesh, MeshLoadError } from './loaders';
@@ -23,8 +22,7 @@ let mesh: TriangleMesh | null = null;
 let sceneName = '';
 let sceneView: AABB | undefined;
 let prepared: LabScene | null = null;
-let reference: ExactReference | null = null;
-const built = new Map<string, RayAccelerator>();
+let sceneKey = '';
 
 function post(m: FromWorker, transfer: Transferable[] = []): void {
   scope.postMessage(m, transfer);
@@ -46,11 +44,11 @@ async function handle(m: ToWorker): Promise<void> {
       sceneView = entry?.view?.();
       if (!next) throw new Error(`there is no bundled scene "${m.source.kind === 'bundled' ? m.source.id : ''}"`);
       validateMesh(next, 'the scene', false);
-      mesh = next;
+      // In shared memory where the page may share: the tile pool's workers then read this very mesh.
+      mesh = canShareMemory() ? shareMesh(next, sharedMemory) : next;
       sceneName = m.source.kind === 'bundled' ? m.source.id : m.source.name;
+      sceneKey = m.key;
       prepared = null;
-      reference = null;
-      built.clear();
       post({ type: 'scene-ready', job: m.job, key: m.key, triangles: next.indices.length / 3, bounds: meshBounds(next) });
       return;
     }
@@ -58,7 +56,6 @@ async function handle(m: ToWorker): Promise<void> {
       if (!mesh) throw new Error('no scene yet');
       prepared = prepareScene(sceneName, mesh, { width: m.width, height: m.height, camera: m.camera ?? undefined, view: sceneView },
         (fraction, phase) => post({ type: 'progress', job: m.job, fraction, phase }));
-      reference = prepared.reference;
       post({ type: 'prepared', job: m.job, info: info(prepared) });
       return;
     }
@@ -70,17 +67,10 @@ async function handle(m: ToWorker): Promise<void> {
       post({ type: 'row', job: m.job, row });
       return;
     }
-    case 'tile': {
+    case 'mesh': {
       if (!mesh) throw new Error('no scene yet');
-      reference ??= new ExactReference(mesh);
-      const key = configKey(m.config);
-      let acc = built.get(key);
-      if (!acc) {
-        acc = buildConfig(mesh, m.config);
-        built.set(key, acc);
-      }
-      const tile = traceTile(acc, reference, mesh, m);
-      post({ type: 'tile', job: m.job, tile }, [tile.shade.buffer, tile.nodes.buffer, tile.triangles.buffer, tile.errors.buffer]);
+      // Not transferred: the worker keeps measuring on it. Shared memory is shared; otherwise this posts a copy.
+      post({ type: 'mesh', job: m.job, key: sceneKey, mesh });
       return;
     }
     case 'load': {

@@ -7,16 +7,17 @@
  * three DDA walks (float32, float64, integer).
  */
 import type { BenchSuite, BenchTable } from '../harness';
-import { blackhole } from '../harness';
 import { stanfordBunny, teapot, torusKnot } from '../../../src/scenes/meshes';
 import { teapotInStadium } from '../../../src/scenes/stadium';
 import { randomSoup } from '../../../src/core/scenes/soup';
-import { primaryRays, randomRays, rayAt, type RaySet } from '../../../src/core/scenes/rays';
+import { primaryRays, randomRays, type RaySet } from '../../../src/core/scenes/rays';
 import { meshBounds } from '../../../src/core/geometry/mesh';
 import { accelerators } from '../../../src/core/accelerators';
 import { UniformGrid } from '../../../src/core/grid/grid';
 import { measureWalkPrecision } from '../../../src/core/grid/precision';
-import type { AABB, Ray, RayAccelerator, TriangleMesh } from '../../../src/core/types';
+import { firstHitRate } from '../../../src/core/measure/workloads';
+import { timeOnce } from '../../../src/core/measure/stats';
+import type { AABB, RayAccelerator, TriangleMesh } from '../../../src/core/types';
 
 export interface BenchScene { name: string; mesh: TriangleMesh; rays: RaySet }
 
@@ -35,24 +36,13 @@ export function benchScenes(quick: boolean): BenchScene[] {
   return scenes;
 }
 
-/** First-hit rays per second (millions) and the hit count of one pass, with one reused Ray object. */
+/**
+ * First-hit rays per second (millions, the median pass) and the hit count of one pass, with one
+ * reused Ray object: core/measure's firstHitRate, the same passes the stadium widget times live.
+ */
 export function measureRate(acc: RayAccelerator, rays: RaySet, minMs: number): { mrays: number; hits: number } {
-  const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
-  const pass = (): number => {
-    let hits = 0;
-    for (let i = 0; i < rays.count; i++) {
-      const hit = acc.intersect(rayAt(rays, i, ray));
-      if (hit) { hits++; blackhole.value += hit.triangle; }
-    }
-    return hits;
-  };
-  // One untimed pass lets the JIT compile the traversal; then whole passes until minMs has passed (at least one).
-  const hits = pass();
-  const t0 = performance.now();
-  pass();
-  let done = rays.count;
-  while (performance.now() - t0 < minMs) { pass(); done += rays.count; }
-  return { mrays: done / (performance.now() - t0) / 1000, hits };
+  const rate = firstHitRate(acc, rays, { minMs, runs: minMs > 0 ? 3 : 1 });
+  return { mrays: rate.mrays.median, hits: rate.hits };
 }
 
 /** Every k-th ray of a set: a sample spread over the whole image. */
@@ -64,9 +54,8 @@ function everyKth(rays: RaySet, k: number): RaySet {
 }
 
 function build(name: string, mesh: TriangleMesh, options?: Record<string, unknown>): { acc: RayAccelerator; ms: number } {
-  const t0 = performance.now();
-  const acc = accelerators[name](mesh, options);
-  return { acc, ms: performance.now() - t0 };
+  const { value: acc, ms } = timeOnce(() => accelerators[name](mesh, options));
+  return { acc, ms };
 }
 
 export const gridSuite: BenchSuite = {
@@ -107,22 +96,16 @@ export const gridSuite: BenchSuite = {
     const stadiumRows: (string | number)[][] = [];
     for (const lambda of ctx.quick ? [4, 64, 1024] : [1, 4, 16, 64, 256, 1024, 4096]) {
       ctx.log(`stadium grid lambda ${lambda}`);
-      let grid: UniformGrid;
-      const t0 = performance.now();
+      let grid: UniformGrid, ms: number;
       try {
-        grid = new UniformGrid(stadium.mesh, { lambda });
+        ({ value: grid, ms } = timeOnce(() => new UniformGrid(stadium.mesh, { lambda })));
       } catch (e) {
         stadiumRows.push([`grid, lambda ${lambda}`, '-', '-', '-', '-', '-', (e as Error).message.slice(0, 60)]);
         continue;
       }
-      const ms = performance.now() - t0;
       const s = grid.stats();
-      const { mrays } = measureRate(grid, rays, 0);
-      // Triangle tests a ray, counted over one separate pass (mailboxed repeats are not tests).
-      const before = grid.counters();
-      const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
-      for (let i = 0; i < rays.count; i++) grid.intersect(rayAt(rays, i, ray));
-      const after = grid.counters();
+      // Triangle tests a ray come from the counters of one separate pass (mailboxed repeats are not tests).
+      const rate = firstHitRate(grid, rays, { runs: 1 });
       // Cells that hold at least one teapot triangle (the teapot's triangles come first in the mesh).
       let teapotCells = 0;
       const { cellStart, refs } = grid.data;
@@ -131,7 +114,7 @@ export const gridSuite: BenchSuite = {
       }
       stadiumRows.push([
         `grid, lambda ${lambda}`, `${s.nx}x${s.ny}x${s.nz}`, ms, s.bytes / 1024, teapotCells,
-        (after.trianglesTested - before.trianglesTested) / rays.count, mrays,
+        rate.trianglesPerRay, rate.mrays.median,
       ]);
     }
     for (const name of names.filter((n) => n !== 'grid' && n !== 'brute')) {

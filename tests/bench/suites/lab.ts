@@ -3,23 +3,26 @@
  * scenes, measured by the same code (src/core/measure) and printed as the
  * same two tables as #/lab (cells formatted by core/measure/table.ts), with
  * the page's recommendation under them. Then the frame test: one picture
- * traced in tiles by 1 worker thread and by one a core, as the page's pool
- * does in Web Workers.
+ * traced in tiles by 1 worker thread and by one a core, with the page's own
+ * tile pool (src/views/kit/tile-pool.ts) on Node threads.
  */
 import os from 'node:os';
-import { Worker } from 'node:worker_threads';
-import type { BenchSuite, BenchTable } from '../harness';
+import { formatNumber, type BenchContext, type BenchSuite, type BenchTable } from '../harness';
+import { TilePool } from '../../../src/views/kit/tile-pool';
+import { nodeTilePort } from '../tile-threads';
+import { mraysOf, timeRunsAsync, type Timing } from '../../../src/core/measure/stats';
+import type { Vec3 } from '../../../src/core/types';
 import { prepareScene, measureConfig, type LabRow } from '../../../src/core/measure/measure';
 import { configKey, configLabel, labBuild, labPresets, type LabConfig } from '../../../src/core/measure/configs';
 import { LAB_TABLES, labCells, labHeader } from '../../../src/core/measure/table';
 import { frameShape, recommend } from '../../../src/core/measure/recommend';
-import { cameraRays } from '../../../src/core/measure/rays';
+import { defaultLight, fitCamera, type Camera } from '../../../src/core/measure/rays';
+import { traceHits } from '../../../src/core/measure/frame';
+import { meshBounds } from '../../../src/core/geometry/mesh';
+import { BVH } from '../../../src/core/bvh';
 import { labScene } from '../../../src/views/lab/scenes';
 
 const PRESETS = ['all', 'triangle-test', 'on-demand'];
-
-/** A worker thread that runs the TypeScript tile worker through tsx (a thread does not inherit the parent's loader). */
-const TILE_WORKER = `import('tsx/esm/api').then(({ register }) => { register(); return import(${JSON.stringify(new URL('../lab-tile-worker.ts', import.meta.url).href)}); })`;
 
 function configsOf(ids: string[]): LabConfig[] {
   const out: LabConfig[] = [];
@@ -29,28 +32,72 @@ function configsOf(ids: string[]): LabConfig[] {
   return out;
 }
 
-/** Times one frame traced in 8-row tiles by `count` worker threads (structures built before the clock starts). */
-async function frameMs(scene: string, config: LabConfig, count: number, camera: Parameters<typeof cameraRays>[0], width: number, height: number, light: [number, number, number]): Promise<number> {
-  const workers = Array.from({ length: count }, () => new Worker(TILE_WORKER, { eval: true, workerData: { scene, config } }));
-  await Promise.all(workers.map((w) => new Promise<void>((resolve, reject) => { w.once('message', () => resolve()); w.once('error', reject); })));
-  const bands: [number, number][] = [];
-  for (let y = 0; y < height; y += 8) bands.push([y, Math.min(height, y + 8)]);
-  const trace = async () => {
-    let next = 0;
-    await Promise.all(workers.map(async (w) => {
-      while (next < bands.length) {
-        const [y0, y1] = bands[next++];
-        await new Promise<void>((resolve) => { w.once('message', () => resolve()); w.postMessage({ camera, width, height, y0, y1, light }); });
-      }
-    }));
-  };
-  await trace(); // warm-up: the JIT compiles the traversal in each thread
-  const t0 = performance.now();
-  await trace();
-  const ms = performance.now() - t0;
-  await Promise.all(workers.map((w) => w.terminate()));
-  return ms;
+/**
+ * One frame traced by the page's tile pool on `count` worker threads of `pool`: the first
+ * hits alone (the "20 fps" widget's work) and the lab's three pictures. Warm-up first, then
+ * `runs` frames each; medians and spreads from core/measure.
+ */
+async function frameTimes(pool: TilePool, count: number, config: LabConfig, camera: Camera, width: number, height: number, light: Vec3, runs: number) {
+  const hits = await timeRunsAsync(async () => (await pool.traceHits(config, camera, width, height, { workers: count }))!.wallMs, { warmup: 1, runs });
+  const lab = await timeRunsAsync(async () => {
+    const t0 = performance.now();
+    await pool.traceLab(config, camera, width, height, light, () => undefined, 8, count);
+    return performance.now() - t0;
+  }, { warmup: 1, runs });
+  return { hits, lab };
 }
+
+/** The frame test: 1 worker thread against one a core, first hits and lab pictures, on one lab scene. */
+async function frameTable(ctx: BenchContext, scene: string, camera: Camera, light: Vec3): Promise<BenchTable> {
+  const cores = os.cpus().length;
+  const config: LabConfig = { structure: 'bvh', options: {} };
+  const fw = ctx.quick ? 96 : 256, fh = (fw * 3) / 4;
+  const runs = ctx.quick ? 2 : 5;
+  const pool = new TilePool({ size: cores, shared: true, spawn: nodeTilePort });
+  try {
+    pool.useScene(scene, labScene(scene)!.make());
+    const { buildMs, sharedTree } = await pool.prepare(config);
+    ctx.log(`frame ${fw}x${fh}: 1 worker`);
+    const one = await frameTimes(pool, 1, config, camera, fw, fh, light, runs);
+    ctx.log(`frame ${fw}x${fh}: ${cores} workers`);
+    const all = await frameTimes(pool, cores, config, camera, fw, fh, light, runs);
+    const rays = fw * fh;
+    const cell = (x: Timing) => `${formatNumber(x.median)} (${formatNumber(x.min)}-${formatNumber(x.max)})`;
+    return {
+      title: `Frame tracing in tiles (${scene}, bvh, ${fw}x${fh}), the page's tile pool on worker threads`,
+      columns: ['worker threads', 'first hits: frame ms', 'Mrays/s', 'speed-up', 'lab pictures: frame ms', 'speed-up'],
+      rows: [
+        ['1', cell(one.hits), mraysOf(rays, one.hits).median, 1, cell(one.lab), 1],
+        [String(cores), cell(all.hits), mraysOf(rays, all.hits).median, one.hits.median / all.hits.median, cell(all.lab), one.lab.median / all.lab.median],
+      ],
+      notes: [
+        `${cores} cores on this machine (os.cpus()). Median of ${runs} frames after a warm-up frame (fastest-slowest in brackets), by the page's clock: from the first band sent to the last one back.`,
+        `The mesh and the BVH in shared memory: built once in ${formatNumber(buildMs)} ms in one thread${sharedTree ? ', the others read the same bytes' : ''}. First hits: one primary ray a pixel, nothing else; lab pictures: a primary ray, a shadow ray and the exact reference a pixel.`,
+        'The speed-up is bounded by the cores the machine gives this process: other work on the machine shows here.',
+      ],
+    };
+  } finally {
+    pool.dispose();
+  }
+}
+
+/**
+ * `npm run bench -- frames`: the frame test alone (the lab suite ends with it), on the 10k
+ * torus knot (1k with --quick) from the lab's fitted camera (a third of the rays hit).
+ */
+export const framesSuite: BenchSuite = {
+  name: 'frames',
+  description: 'Frame tracing in tiles across worker threads (the page\'s tile pool): 1 worker against one a core, the speed-up',
+  async run(ctx) {
+    const scene = ctx.quick ? 'torus-1k' : 'torus-10k';
+    const mesh = labScene(scene)!.make();
+    const bounds = meshBounds(mesh);
+    const probe = new BVH(mesh);
+    const triangle = new Int32Array(48 * 36), t = new Float64Array(48 * 36);
+    const { camera } = fitCamera(bounds, (c) => traceHits(probe, c, 48, 36, 0, 36, triangle, t) / (48 * 36));
+    return [await frameTable(ctx, scene, camera, defaultLight(bounds))];
+  },
+};
 
 export const labSuite: BenchSuite = {
   name: 'lab',
@@ -60,7 +107,7 @@ export const labSuite: BenchSuite = {
     const sceneIds = ctx.quick ? ['torus-1k', 'sphere'] : ['torus-10k', 'bunny', 'sphere', 'stadium'];
     const width = ctx.quick ? 64 : 128, height = (width * 3) / 4;
     const configs = configsOf(PRESETS);
-    let framed: { scene: string; camera: Parameters<typeof cameraRays>[0]; light: [number, number, number] } | null = null;
+    let framed: { scene: string; camera: Camera; light: [number, number, number] } | null = null;
     for (const id of sceneIds) {
       const entry = labScene(id)!;
       ctx.log(`${id}: preparing (camera, rays, exact reference)`);
@@ -84,22 +131,8 @@ export const labSuite: BenchSuite = {
         });
       }
     }
-    // Frame tracing across cores, as the page's pool does it.
-    if (framed) {
-      const cores = os.cpus().length;
-      const config: LabConfig = { structure: 'bvh', options: {} };
-      const fw = ctx.quick ? 96 : 256, fh = (fw * 3) / 4;
-      ctx.log(`frame ${fw}x${fh}: 1 worker`);
-      const one = await frameMs(framed.scene, config, 1, framed.camera, fw, fh, framed.light);
-      ctx.log(`frame ${fw}x${fh}: ${cores} workers`);
-      const all = await frameMs(framed.scene, config, cores, framed.camera, fw, fh, framed.light);
-      tables.push({
-        title: `Frame tracing in tiles (${framed.scene}, bvh, ${fw}x${fh}: shaded + cost + error map, as the page)`,
-        columns: ['worker threads', 'frame ms', 'speed-up'],
-        rows: [['1', one, 1], [String(cores), all, one / all]],
-        notes: [`${cores} cores on this machine (os.cpus()). Each tile: a primary ray, a shadow ray and the exact reference per pixel. The speed-up is bounded by the cores the machine gives this process.`],
-      });
-    }
+    // Frame tracing across cores, with the page's own pool (Node threads in place of Web Workers).
+    if (framed) tables.push(await frameTable(ctx, framed.scene, framed.camera, framed.light));
     return tables;
   },
 };
