@@ -17,9 +17,9 @@ describe('link parameters', () => {
     const { values, notes } = parseParams(schema, new URLSearchParams('part=bogus&order=9&big=maybe&old=1'));
     expect(values).toEqual({ part: 'riddle', order: 3, big: false });
     expect(notes).toEqual([
-      'Link parameter part="bogus" is not one of riddle, curves; using riddle.',
-      'Link parameter order="9" is outside 1..6; using 3.',
-      'Link parameter big="maybe" is not 0 or 1; using false.',
+      'Link parameter part="bogus" is not one of riddle, curves; using riddle instead.',
+      'Link parameter order="9" is outside 1..6; using 3 instead.',
+      'Link parameter big="maybe" is not 0 or 1; using false instead.',
       'Link parameter "old" is not used on this page and was ignored.',
     ]);
     expect(parseParams(schema, new URLSearchParams('order=2.5')).notes[0]).toMatch(/not a whole number/);
@@ -32,11 +32,21 @@ describe('link parameters', () => {
   });
 });
 
+describe('a number whose default stands for "not given" (NaN)', () => {
+  const ray = { ox: { kind: 'number', default: NaN, min: -10, max: 10, unset: { en: "the default ray's ox", ru: 'ox луча по умолчанию' } } } as const;
+  it('says the value is not a number and what is used instead, never "using NaN"', () => {
+    const { values, notes } = parseParams(ray, new URLSearchParams('ox=NaN'));
+    expect(values.ox).toBeNaN();
+    expect(notes).toEqual(['Link parameter ox="NaN" is not a number; using the default ray\'s ox instead.']);
+  });
+});
+
 describe('number parameters', () => {
   const s = { ox: { kind: 'number', default: 0.5, min: -10, max: 10 } } as const;
   it('accept finite numbers in range and round them in links', () => {
     expect(parseParams(s, new URLSearchParams('ox=-1.25')).values.ox).toBe(-1.25);
-    expect(parseParams(s, new URLSearchParams('ox=NaN')).notes[0]).toMatch(/not a finite number/);
+    expect(parseParams(s, new URLSearchParams('ox=NaN')).notes[0]).toBe('Link parameter ox="NaN" is not a number; using 0.5 instead.');
+    expect(parseParams(s, new URLSearchParams('ox=Infinity')).notes[0]).toMatch(/not a finite number/);
     expect(parseParams(s, new URLSearchParams('ox=11')).notes[0]).toMatch(/outside -10..10/);
     expect(serializeParams(s, { ox: 0.123456789 })).toBe('ox=0.1235');
   });

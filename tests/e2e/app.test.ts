@@ -158,6 +158,8 @@ describe('the curves', () => {
       await page.evaluate(() => { window.location.hash = '#/zorder?part=curves&view=3d'; });
       await page.waitForTimeout(60);
     }
+    // The last route's page loads its chunk and draws before the count.
+    await ready(page);
     expect(await page.locator('canvas.view3d').count()).toBe(1);
     expect(errors.filter((e) => /WebGL|context/i.test(e))).toEqual([]);
     await page.close();

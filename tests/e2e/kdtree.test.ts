@@ -82,6 +82,7 @@ describe('the kd-tree page', () => {
 
   it('the comparison agrees with brute force for every build', async () => {
     const { page } = await open('#/kdtree?part=compare');
+    await ready(page);
     const rows = await page.getByTestId('kd-compare-row').allInnerTexts();
     expect(rows).toHaveLength(5);
     for (const row of rows) expect(row).toMatch(/all agree/);
@@ -92,7 +93,7 @@ describe('the kd-tree page', () => {
     const { page, errors } = await open('#/kdtree?strategy=magic&dx=NaN');
     const notes = (await page.getByTestId('notice').allInnerTexts()).join(' ');
     expect(notes).toMatch(/strategy="magic" is not one of/);
-    expect(notes).toMatch(/dx="NaN" is not a finite number/);
+    expect(notes).toMatch(/dx="NaN" is not a number; using the default ray.s dx instead/);
     expect(errors).toEqual([]);
     await page.close();
   });

@@ -57,13 +57,21 @@ function mountStructurePage(config: StructurePageConfig, params: URLSearchParams
   }
   const widgetRaw = new URLSearchParams(part.defaults ?? '');
   for (const [k, v] of rest) widgetRaw.set(k, v);
+  let shownStep: number | undefined;
   const link = (values: Record<string, string | number | boolean>) => {
+    if (typeof values.step === 'number') shownStep = values.step;
     const pageQuery = serializeParams(PAGE_SCHEMA, { part: part.id, view });
     const widgetQuery = serializeParams(definition.schema, values as never);
     replaceHash(formatHash([config.id], [pageQuery, widgetQuery].filter(Boolean).join('&')));
   };
   const { widget, notes: widgetNotes } = createWidget(part.widget, widgetRaw, { keyboard: 'global', view, onState: link });
   widgetNotes.forEach(notes);
+  // A step past the end of the trace shows the last step (the cursor clamps it); the note says so.
+  const askedStep = Number(widgetRaw.get('step'));
+  if (shownStep !== undefined && Number.isInteger(askedStep) && askedStep > shownStep) {
+    notes(t(`Link parameter step=${askedStep} is past the last step; showing the last step, ${shownStep}.`,
+      `Параметр ссылки step=${askedStep} больше последнего шага; показан последний шаг, ${shownStep}.`));
+  }
 
   const tabs = el('nav', { class: 'tabs', 'aria-label': t('Parts of the section', 'Части раздела') },
     ...PARTS.map((p) => el('a', {
@@ -88,5 +96,29 @@ function mountStructurePage(config: StructurePageConfig, params: URLSearchParams
     tabs,
     el('h2', { class: 'part-title' }, t(definition.title.en, definition.title.ru)),
     widget.element);
-  return { element, dispose: () => widget.dispose() };
+  const unfit = fitStage(element);
+  return { element, dispose: () => { unfit(); widget.dispose(); } };
+}
+
+/**
+ * The projector layout (styles.css, "Page layout"): sizes the pictures of a stepped part so that
+ * the stepper and its caption end at the bottom of the window, whatever the widget puts above
+ * them, by setting --stage-height; again when the window is resized. Returns the unsubscribe.
+ */
+function fitStage(page: HTMLElement): () => void {
+  const MIN = 220, MAX = 1100, MARGIN = 12;
+  let frame = 0;
+  const fit = () => {
+    frame = 0;
+    const picture = page.querySelector<HTMLElement>('.widget .canvas-wrap');
+    const stepper = page.querySelector<HTMLElement>('.widget .stepper');
+    if (!picture || !stepper || !page.isConnected) return;
+    const spare = window.innerHeight - MARGIN - (stepper.getBoundingClientRect().bottom + window.scrollY);
+    const height = Math.round(Math.min(MAX, Math.max(MIN, picture.getBoundingClientRect().height + spare)));
+    page.style.setProperty('--stage-height', `${height}px`);
+  };
+  const request = () => { if (!frame) frame = requestAnimationFrame(fit); };
+  request();
+  window.addEventListener('resize', request);
+  return () => { cancelAnimationFrame(frame); window.removeEventListener('resize', request); };
 }

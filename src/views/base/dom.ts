@@ -1,4 +1,6 @@
 /** Tiny DOM helpers shared by views: create elements with attributes and children. */
+import { choiceName } from './choices';
+
 type Child = Node | string | null | undefined | false;
 
 export function el<K extends keyof HTMLElementTagNameMap>(
@@ -25,9 +27,9 @@ export function binary(value: number, bits: number): string {
   return value.toString(2).padStart(bits, '0');
 }
 
-/** A labelled drop-down (the widgets' scene, build and mesh pickers): calls `onChange` with the chosen value. */
+/** A labelled drop-down (the widgets' scene, build and mesh pickers): calls `onChange` with the chosen value; it shows each value's name (base/choices.ts). */
 export function selectField(label: string, values: readonly string[], current: string, onChange: (value: string) => void, testId?: string): HTMLElement {
-  const select = el('select', { 'aria-label': label, 'data-testid': testId }, ...values.map((x) => el('option', { value: x, selected: x === current }, x)));
+  const select = el('select', { 'aria-label': label, 'data-testid': testId }, ...values.map((x) => el('option', { value: x, selected: x === current }, choiceName(x))));
   select.addEventListener('change', () => onChange(select.value));
   return el('label', { class: 'operand' }, el('span', {}, label), select);
 }

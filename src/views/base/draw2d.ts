@@ -23,8 +23,11 @@ export function fillRect(g: CanvasRenderingContext2D, v: Canvas2D, x0: number, y
   }
 }
 
-/** Text at a world point, centred, with a dark halo so it reads on any fill. */
-export function label(g: CanvasRenderingContext2D, v: Canvas2D, x: number, y: number, text: string, color = '#e6edf3', size = 12): void {
+/** The size of a canvas label: readable from the back row of a lecture hall on a 720p projector. */
+export const LABEL_PX = 14;
+
+/** Text at a world point, centred, with a dark halo so it reads on any fill (`size` below LABEL_PX only where a label must fit a small cell). */
+export function label(g: CanvasRenderingContext2D, v: Canvas2D, x: number, y: number, text: string, color = '#e6edf3', size = LABEL_PX): void {
   const [sx, sy] = v.toScreen(x, y);
   g.font = `${size}px ui-monospace, monospace`;
   g.textAlign = 'center';

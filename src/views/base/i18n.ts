@@ -30,7 +30,8 @@ export function setLang(next: Lang): void {
   } catch {
     // Private mode: the choice lasts for this page only.
   }
-  document.documentElement.lang = next;
+  // (No document in the unit tests, which read the label tables in both languages.)
+  if (typeof document !== 'undefined') document.documentElement.lang = next;
   for (const fn of listeners) fn(next);
 }
 

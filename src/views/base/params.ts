@@ -4,9 +4,12 @@
  * and a bad or stale one falls back to its default with a note the page shows,
  * so a link never leads to a blank page.
  */
+import { t } from './i18n';
+
 export type ParamSpec =
   | { kind: 'int'; default: number; min: number; max: number }
-  | { kind: 'number'; default: number; min: number; max: number }
+  /** `unset`: what a NaN default stands for in a note ("the default ray's ox"), instead of "NaN". */
+  | { kind: 'number'; default: number; min: number; max: number; unset?: { en: string; ru: string } }
   | { kind: 'enum'; default: string; values: readonly string[] }
   | { kind: 'bool'; default: boolean };
 
@@ -36,35 +39,56 @@ export function parseParams<S extends ParamSchema>(schema: S, raw: URLSearchPara
       values[name] = parsed.value;
     } else {
       values[name] = spec.default;
-      notes.push(`Link parameter ${name}=${JSON.stringify(text)} ${parsed.why}; using ${String(spec.default)}.`);
+      const link = `${name}=${JSON.stringify(text)}`;
+      const used = usedInstead(spec);
+      notes.push(t(`Link parameter ${link} ${parsed.why.en}; using ${used.en} instead.`,
+        `Параметр ссылки ${link} ${parsed.why.ru}; вместо него ${used.ru}.`));
     }
   }
   for (const name of raw.keys()) {
-    if (!(name in schema)) notes.push(`Link parameter "${name}" is not used on this page and was ignored.`);
+    if (!(name in schema)) {
+      notes.push(t(`Link parameter "${name}" is not used on this page and was ignored.`,
+        `Параметр ссылки «${name}» на этой странице не используется и пропущен.`));
+    }
   }
   return { values: values as ParamValues<S>, notes };
 }
 
-function parseOne(spec: ParamSpec, text: string): { ok: true; value: number | string | boolean } | { ok: false; why: string } {
+type Why = { en: string; ru: string };
+
+/** The value a note says is used: the default, or what a NaN default stands for ("the default ray's ox"). */
+function usedInstead(spec: ParamSpec): Why {
+  if (spec.kind === 'number' && Number.isNaN(spec.default)) {
+    return spec.unset ? { en: spec.unset.en, ru: `берётся ${spec.unset.ru}` } : { en: 'the page\'s default', ru: 'берётся значение страницы по умолчанию' };
+  }
+  const text = String(spec.default);
+  return { en: text, ru: `берётся ${text}` };
+}
+
+function parseOne(spec: ParamSpec, text: string): { ok: true; value: number | string | boolean } | { ok: false; why: Why } {
+  const outside = (min: number, max: number): Why => ({ en: `is outside ${min}..${max}`, ru: `вне диапазона ${min}..${max}` });
   switch (spec.kind) {
     case 'int': {
-      if (!/^-?\d+$/.test(text.trim())) return { ok: false, why: 'is not a whole number' };
+      if (!/^-?\d+$/.test(text.trim())) return { ok: false, why: { en: 'is not a whole number', ru: '— не целое число' } };
       const n = Number(text);
-      if (n < spec.min || n > spec.max) return { ok: false, why: `is outside ${spec.min}..${spec.max}` };
+      if (n < spec.min || n > spec.max) return { ok: false, why: outside(spec.min, spec.max) };
       return { ok: true, value: n };
     }
     case 'number': {
       const n = Number(text);
-      if (text.trim() === '' || !Number.isFinite(n)) return { ok: false, why: 'is not a finite number' };
-      if (n < spec.min || n > spec.max) return { ok: false, why: `is outside ${spec.min}..${spec.max}` };
+      // "NaN", "abc" or "" are not numbers at all; "Infinity" is one, but not a finite one.
+      if (text.trim() === '' || Number.isNaN(n)) return { ok: false, why: { en: 'is not a number', ru: '— не число' } };
+      if (!Number.isFinite(n)) return { ok: false, why: { en: 'is not a finite number', ru: '— не конечное число' } };
+      if (n < spec.min || n > spec.max) return { ok: false, why: outside(spec.min, spec.max) };
       return { ok: true, value: n };
     }
     case 'enum':
-      return spec.values.includes(text) ? { ok: true, value: text } : { ok: false, why: `is not one of ${spec.values.join(', ')}` };
+      return spec.values.includes(text) ? { ok: true, value: text }
+        : { ok: false, why: { en: `is not one of ${spec.values.join(', ')}`, ru: `— не одно из ${spec.values.join(', ')}` } };
     case 'bool':
       if (text === '1' || text === 'true') return { ok: true, value: true };
       if (text === '0' || text === 'false') return { ok: true, value: false };
-      return { ok: false, why: 'is not 0 or 1' };
+      return { ok: false, why: { en: 'is not 0 or 1', ru: '— не 0 и не 1' } };
   }
 }
 

@@ -5,10 +5,16 @@
  */
 import type { AABB, Ray, Vec3 } from '../../core/types';
 
-const coordinate = { kind: 'number', default: NaN, min: -1000, max: 1000 } as const;
+/** A coordinate of the link's ray; a bad one falls back to the widget's default ray, and its note says so. */
+const coordinate = <N extends string>(name: N) => ({
+  kind: 'number', default: NaN, min: -1000, max: 1000,
+  unset: { en: `the default ray's ${name}`, ru: `${name} луча по умолчанию` },
+}) as const;
 
 /** Spread into a widget's schema: `schema: { ...RAY_LINK_PARAMS, step: … }`. */
-export const RAY_LINK_PARAMS = { ox: coordinate, oy: coordinate, oz: coordinate, dx: coordinate, dy: coordinate, dz: coordinate };
+export const RAY_LINK_PARAMS = {
+  ox: coordinate('ox'), oy: coordinate('oy'), oz: coordinate('oz'), dx: coordinate('dx'), dy: coordinate('dy'), dz: coordinate('dz'),
+};
 
 export interface RayLinkValues { ox: number; oy: number; oz: number; dx: number; dy: number; dz: number }
 

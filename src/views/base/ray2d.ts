@@ -18,14 +18,15 @@ export function drawRay(g: CanvasRenderingContext2D, v: Canvas2D, ray: Ray, leng
     g.lineWidth = 2;
     g.beginPath(); g.arc(hx, hy, 6, 0, Math.PI * 2); g.stroke();
   }
-  g.font = '12px ui-monospace, monospace';
+  // The marks' names (tNear, tSplit, tFar ...) at 14 px, readable from the back row at 720p (issue #14).
+  g.font = '14px ui-monospace, monospace';
   let row = 0;
   for (const m of marks) {
     if (!Number.isFinite(m.t)) continue;
     const [x, y] = at(m.t);
     g.fillStyle = m.color;
     g.beginPath(); g.moveTo(x, y - 7); g.lineTo(x + 7, y); g.lineTo(x, y + 7); g.lineTo(x - 7, y); g.closePath(); g.fill();
-    g.fillText(m.label, x + 9, y - 8 - 12 * (row++ % 2));
+    g.fillText(m.label, x + 9, y - 8 - 15 * (row++ % 2));
   }
 }
 
@@ -58,4 +59,24 @@ export function rayDrag(v: Canvas2D, getRay: () => Ray, changed: (ray: Ray) => v
     },
     end(): void { grabbed = null; },
   };
+}
+
+/**
+ * The keyboard's way to move the ray on a focused canvas: the arrows move the origin by `stride`
+ * world units, and with Shift the left / up arrows turn the direction 5° anticlockwise, right / down
+ * clockwise. Returns true when the key was one of these (the caller then keeps it from the stepper).
+ */
+export function rayKey(event: KeyboardEvent, ray: Ray, stride: number, changed: (ray: Ray) => void): boolean {
+  const moves: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+  const move = moves[event.key];
+  if (!move || event.ctrlKey || event.metaKey || event.altKey) return false;
+  const [ox, oy] = ray.origin, [dx, dy] = ray.direction;
+  if (event.shiftKey) {
+    const turn = (event.key === 'ArrowLeft' || event.key === 'ArrowUp' ? 5 : -5) * Math.PI / 180;
+    const c = Math.cos(turn), s = Math.sin(turn);
+    changed({ ...ray, direction: [dx * c - dy * s, dx * s + dy * c, 0] });
+  } else {
+    changed({ ...ray, origin: [ox + move[0] * stride, oy + move[1] * stride, 0] });
+  }
+  return true;
 }

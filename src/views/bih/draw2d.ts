@@ -37,8 +37,8 @@ export function drawBih2d(g: CanvasRenderingContext2D, view: Canvas2D, scene: Bi
     g.lineWidth = 1.5;
     g.fillRect(ax, by, bx - ax, ay - by);
     g.strokeRect(ax, by, bx - ax, ay - by);
-    g.fillStyle = '#8b95a7'; g.font = '10px ui-monospace, monospace';
-    g.fillText(String(i), ax + 2, by + 10);
+    g.fillStyle = '#8b95a7'; g.font = '14px ui-monospace, monospace';
+    g.fillText(String(i), ax + 2, by + 13);
   });
   // The current node: its box, and for an inner node the two planes and what lies between them.
   if (current >= 0 && nb[6 * current] <= nb[6 * current + 3]) {
@@ -88,7 +88,7 @@ function drawPlanes(g: CanvasRenderingContext2D, view: Canvas2D, scene: BihScene
     g.fillRect(Math.min(x0, x1), Math.min(y0, y1), Math.abs(x1 - x0), Math.abs(y1 - y0));
     const [mx, my] = [(x0 + x1) / 2, (y0 + y1) / 2];
     g.fillStyle = clipL < clipR ? '#9be37a' : '#c792ea';
-    g.font = 'bold 12px ui-monospace, monospace';
+    g.font = 'bold 14px ui-monospace, monospace';
     g.textAlign = 'center';
     g.fillText(clipL < clipR ? S.gap() : S.overlap(), mx, axis === 0 ? Math.min(y0, y1) + 14 : my + 4);
     g.textAlign = 'left';
@@ -98,9 +98,9 @@ function drawPlanes(g: CanvasRenderingContext2D, view: Canvas2D, scene: BihScene
     const [x0, y0] = at(clamp(value), 0), [x1, y1] = at(clamp(value), 1);
     g.strokeStyle = colour; g.lineWidth = 3;
     g.beginPath(); g.moveTo(x0, y0); g.lineTo(x1, y1); g.stroke();
-    g.fillStyle = colour; g.font = 'bold 12px ui-monospace, monospace';
+    g.fillStyle = colour; g.font = 'bold 14px ui-monospace, monospace';
     const left = label === 'clipL';
-    g.fillText(label, axis === 0 ? x1 + (left ? -44 : 4) : x1 + 4, axis === 0 ? y1 - 6 : y1 + (left ? 14 : -4));
+    g.fillText(label, axis === 0 ? x1 + (left ? -52 : 4) : x1 + 4, axis === 0 ? y1 - 6 : y1 + (left ? 14 : -4));
   };
   line(clipL, LEFT_COLOUR, 'clipL');
   line(clipR, RIGHT_COLOUR, 'clipR');

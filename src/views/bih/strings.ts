@@ -77,5 +77,18 @@ export const S = {
     hit: (item: number, at: string) => t(
       `A nearer hit: item ${item} at t = ${at}. Intervals starting beyond it will be skipped.`,
       `Более близкое попадание: элемент ${item} при t = ${at}. Интервалы дальше него будут пропущены.`),
+    done: (item: number | null, at: string, point: string) => (item === null
+      ? t('Result: the stack is empty and the ray hits nothing.', 'Итог: стек пуст, луч ни во что не попал.')
+      : t(`Result: the stack is empty; the nearest hit is item ${item} at t = ${at}, at the point ${point}.`,
+        `Итог: стек пуст; ближайшее попадание — элемент ${item} при t = ${at}, в точке ${point}.`)),
+  },
+  /** The exercise (exercise=1): which children of a node the ray's interval meets. */
+  exercise: {
+    prompt: (node: string, near: string, far: string) => t(
+      `Node ${node}, the ray on [${near}, ${far}]: its two planes clipL and clipR are drawn. Which children does the interval reach?`,
+      `Узел ${node}, луч на [${near}, ${far}]: нарисованы его плоскости clipL и clipR. В каких потомков попадает интервал?`),
+    both: () => t('both: go to the near one, push the far one', 'в оба: идём в ближнего, дальнего — в стек'),
+    one: () => t('one only: go there, push nothing', 'только в одного: идём в него, в стек ничего'),
+    none: () => t('neither (the ray passes between the planes, or beyond the best hit): pop', 'ни в одного (луч проходит между плоскостями или дальше лучшего попадания): снимаем со стека'),
   },
 };

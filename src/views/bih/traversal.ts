@@ -16,8 +16,10 @@ import { record } from '../../core/trace';
 import type { AABB, Ray } from '../../core/types';
 import type { Canvas2D } from '../base/canvas2d';
 import { el } from '../base/dom';
+import { t } from '../base/i18n';
 import { mesh, type MeshName } from '../base/meshes';
 import { RAY_LINK_PARAMS, rayAcross } from '../base/ray-link';
+import { EXERCISE_PARAMS, type ExerciseValues, type Question } from '../kit/exercise';
 import { SteppedWidget, type Frame, type SteppedValues } from '../kit/stepped-widget';
 import { StackPanel } from '../panels/stack-panel';
 import { TreeDiagram, type NodeMark } from '../panels/tree-diagram';
@@ -39,12 +41,13 @@ export const bihTraversalWidget = defineWidget({
     leaf: { kind: 'int', default: 1, min: 1, max: 16 },
     mesh: { kind: 'enum', default: 'torus', values: MESHES },
     ...RAY_LINK_PARAMS,
+    ...EXERCISE_PARAMS,
     step: { kind: 'int', default: 0, min: 0, max: 1 << 20 },
   },
   create: (values, ctx) => new BihTraversalWidget(values, ctx),
 });
 
-type Values = SteppedValues & { count: number; seed: number; leaf: number; mesh: string };
+type Values = SteppedValues & ExerciseValues & { count: number; seed: number; leaf: number; mesh: string };
 
 /** The 2D scene of the widget: seeded boxes (the same as the e2e test builds). */
 export function bihBoxes(count: number, seed: number): Box2[] {
@@ -71,7 +74,7 @@ class BihTraversalWidget extends SteppedWidget<Values, BihTraverseEvent[]> {
       view2d: { world: WORLD, label: S.picture2d(), height: 460 }, view3d: { label: S.picture3d(), height: 460 },
     }, []);
     const count = { label: S.boxes(), min: 1, max: 300, testId: 'bih-count', width: '5em', sceneChanged: true };
-    const seed = { label: 'seed', min: 0, max: 2 ** 31 - 1, testId: 'bih-seed', width: '5em', sceneChanged: true };
+    const seed = { label: t('seed', 'зерно'), min: 0, max: 2 ** 31 - 1, testId: 'bih-seed', width: '5em', sceneChanged: true };
     const swatch = (colour: string, text: string) => el('span', {}, el('i', { style: `background: ${colour}` }), text);
     this.mount(this.is3d ? S.lead3d() : S.lead2d(),
       this.is3d ? [this.select('mesh', S.mesh(), MESHES, 'bih-mesh')] : [
@@ -107,7 +110,7 @@ class BihTraversalWidget extends SteppedWidget<Values, BihTraverseEvent[]> {
     const short = (n: number) => (path[n].length <= 3 ? path[n] : `…${path[n].slice(-2)}`);
     this.diagram.setTree(Array.from({ length: this.tree.nodeCount }, (_, n) => {
       const leaf = this.tree.isLeaf(n);
-      return { id: n, parent: parent[n], label: n === 0 ? 'root' : leaf && this.tree.leafCount(n) === 0 ? '∅' : short(n), leaf };
+      return { id: n, parent: parent[n], label: n === 0 ? t('root', 'корень') : leaf && this.tree.leafCount(n) === 0 ? '∅' : short(n), leaf };
     }));
     return ray;
   }
@@ -119,7 +122,7 @@ class BihTraversalWidget extends SteppedWidget<Values, BihTraverseEvent[]> {
   }
 
   private label(node: number): string {
-    return this.path[node] || 'root';
+    return this.path[node] || t('root', 'корень');
   }
 
   protected frame(index: number): Frame {
@@ -181,6 +184,26 @@ class BihTraversalWidget extends SteppedWidget<Values, BihTraverseEvent[]> {
 
   protected override draw3d(group: THREE.Group): void {
     if (this.bih3) drawBih3d(group, this.tree, this.nodeBoxes, this.ray, this.walkNow());
+  }
+
+  /**
+   * The exercise: after a node's two planes are shown, which children the ray's interval meets. The trace's
+   * next step says: a push (both, the far one waits), a pop (neither), or the one child's own step.
+   */
+  protected override question(index: number): Question | null {
+    const here = this.recording[index - 1], next = this.recording[index];
+    if (here?.step !== 'visit' || !next) return null;
+    const x = S.exercise;
+    return {
+      prompt: x.prompt(this.label(here.node), fmt3(here.tNear), fmt3(here.tFar)),
+      choices: [{ id: 'both', label: x.both() }, { id: 'one', label: x.one() }, { id: 'none', label: x.none() }],
+      answer: next.step === 'push' ? 'both' : next.step === 'pop' ? 'none' : 'one',
+    };
+  }
+
+  protected override outcome(): string {
+    const hit = bihWalk(this.recording, this.recording.length).hit;
+    return S.caption.done(hit ? hit.item : null, hit ? fmt3(hit.t) : '', hit ? this.pointAt(hit.t) : '');
   }
 
   private walkNow(): BihWalk {

@@ -12,10 +12,13 @@ import { bspBuildSource, type BspBuildEvent } from '../../core/bsp';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
 import { ThreeView } from '../base/three-view';
+import { choiceName } from '../base/choices';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
+import { kindsOfSteps } from '../kit/events';
+import { EXERCISE_PARAMS, Exercise, type ExerciseValues, type Question } from '../kit/exercise';
 import { Stepper } from '../panels/stepper';
 import { TreeDiagram, type DiagramNode, type NodeMark } from '../panels/tree-diagram';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
@@ -34,6 +37,7 @@ export const bspBuildWidget = defineWidget({
     splitter: { kind: 'enum', default: 'first', values: BSP_SPLITTERS },
     seed: { kind: 'int', default: 1, min: 0, max: 2 ** 31 - 1 },
     count: { kind: 'int', default: 16, min: 2, max: 200 },
+    ...EXERCISE_PARAMS,
     step: { kind: 'int', default: 0, min: 0, max: 1 << 20 },
   },
   create(values, ctx) {
@@ -41,7 +45,7 @@ export const bspBuildWidget = defineWidget({
   },
 });
 
-interface Values { scene: string; splitter: string; seed: number; count: number; step: number }
+interface Values extends ExerciseValues { scene: string; splitter: string; seed: number; count: number; step: number }
 
 type NodeStatus = 'pending' | 'current' | 'built' | 'empty';
 
@@ -116,16 +120,18 @@ class BspBuildWidget implements Widget {
   private built!: BuiltBsp;
   private current: BuildState | null = null;
   private diagramKey = '';
+  /** With exercise=1: before each polygon is classified, which side of the splitter's line it lies on. */
+  private readonly exercise: Exercise | null = null;
   private readonly is3d: boolean;
 
   constructor(private readonly v: Values, private readonly ctx: WidgetContext) {
     this.is3d = ctx.view === '3d';
     const select = (key: 'scene' | 'splitter', label: string, values: readonly string[]) => {
-      const s = el('select', { 'aria-label': label, 'data-testid': `bsp-${key}` }, ...values.map((x) => el('option', { value: x, selected: x === this.v[key] }, x)));
+      const s = el('select', { 'aria-label': label, 'data-testid': `bsp-${key}` }, ...values.map((x) => el('option', { value: x, selected: x === this.v[key] }, choiceName(x))));
       s.addEventListener('change', () => { this.v[key] = s.value; this.rebuild(0); });
       return el('label', { class: 'operand' }, el('span', {}, label), s);
     };
-    const seed = el('input', { type: 'number', min: 0, value: v.seed, 'aria-label': 'seed', 'data-testid': 'bsp-seed', style: 'width: 6em' });
+    const seed = el('input', { type: 'number', min: 0, value: v.seed, 'aria-label': t('seed', 'зерно'), 'data-testid': 'bsp-seed', style: 'width: 6em' });
     seed.addEventListener('change', () => {
       const x = Number(seed.value);
       if (!Number.isInteger(x) || x < 0) { this.error.textContent = t('seed: a whole number ≥ 0', 'seed: целое число ≥ 0'); return; }
@@ -135,7 +141,7 @@ class BspBuildWidget implements Widget {
     const controls = el('div', { class: 'operand-row' },
       this.is3d ? null : select('scene', t('scene', 'сцена'), BSP_2D_SCENES),
       select('splitter', t('splitter', 'выбор разбиения'), BSP_SPLITTERS),
-      el('label', { class: 'operand' }, el('span', {}, 'seed'), seed),
+      el('label', { class: 'operand' }, el('span', {}, t('seed', 'зерно')), seed),
       this.error);
     let picture: HTMLElement;
     if (this.is3d) {
@@ -162,13 +168,39 @@ class BspBuildWidget implements Widget {
       this.stepper.element,
       el('div', { class: 'panels' }, this.code.element, this.state.element));
     if (ctx.keyboard === 'focus') this.element.tabIndex = 0;
+    if (v.exercise) {
+      this.exercise = new Exercise('bsp-build', this.cursor, {
+        ask: (index) => this.question(index),
+        explain: (index) => this.caption(this.built.events[index] ?? null, replay(this.built, index + 1)),
+      }, v.class);
+      this.stepper.element.after(this.exercise.element);
+    }
     this.cursor.onChange(() => this.show());
     this.rebuild(v.step);
+    if (this.exercise && v.step === 0) this.exercise.toFirstQuestion();
+    this.exercise?.show();
+  }
+
+  /** The exercise's question before event `index`: the side of the splitter a polygon is about to be put on. */
+  private question(index: number): Question | null {
+    const e = this.built.events[index];
+    if (e?.step !== 'classify') return null;
+    const names = this.built.names;
+    return {
+      prompt: t(`Where does ${names[e.polygon]} lie against the line of the splitter ${names[e.splitter]} (its normal points to the front)?`,
+        `Где лежит ${names[e.polygon]} относительно прямой разбивающего ${names[e.splitter]} (нормаль смотрит вперёд)?`),
+      choices: [
+        { id: 'front', label: t('in front', 'спереди') }, { id: 'back', label: t('behind', 'сзади') },
+        { id: 'coplanar', label: t('on the line', 'на прямой') }, { id: 'spanning', label: t('across it: cut in two', 'пересекает: режется надвое') },
+      ],
+      answer: e.side,
+    };
   }
 
   dispose(): void {
     this.cursor.dispose();
     this.stepper.dispose();
+    this.exercise?.dispose();
     this.view2d?.dispose();
     this.view3d?.dispose();
   }
@@ -186,6 +218,7 @@ class BspBuildWidget implements Widget {
     if (this.view3d) {
       this.view3d.frameBox(...grownBox(this.built.tree));
     }
+    this.stepper.events(kindsOfSteps(this.built.events));
     this.cursor.reset(this.built.events.length, step);
     this.show();
   }
@@ -199,7 +232,8 @@ class BspBuildWidget implements Widget {
     const s = replay(this.built, this.cursor.index);
     this.current = s;
     this.code.show(e?.step ?? null);
-    this.stepper.caption(this.caption(e, s));
+    const done = this.cursor.index === this.cursor.length && this.cursor.length > 0;
+    this.stepper.caption(done ? `${this.caption(e, s)} ${this.result()}` : this.caption(e, s));
     this.updateDiagram(s);
     const names = this.built.names;
     const counts = { front: 0, back: 0, coplanar: 0, spanning: 0 };
@@ -222,6 +256,13 @@ class BspBuildWidget implements Widget {
     this.ctx.onState?.({ ...this.v, step: this.cursor.index });
   }
 
+  /** Said at the last step: the finished tree. */
+  private result(): string {
+    const total = this.built.tree.stats();
+    return t(`Done: the tree has ${total.nodes} nodes (${total.emptyNodes} empty); ${total.splits} cut(s) made ${total.polygons} polygons into ${total.fragments} fragments.`,
+      `Готово: в дереве ${total.nodes} узлов (пустых ${total.emptyNodes}); разрезов ${total.splits}, из ${total.polygons} полигонов получилось ${total.fragments} фрагментов.`);
+  }
+
   private caption(e: BspBuildEvent | null, s: BuildState): string {
     const names = this.built.names;
     const rule = this.v.splitter === 'first'
@@ -233,9 +274,11 @@ class BspBuildWidget implements Widget {
       case 'recurse-back': return t(`Recurse into the BACK list of node ${e.parent}: node ${e.node} gets ${e.polygons.map((f) => names[f]).join(', ')}.`, `Рекурсия в список «сзади» узла ${e.parent}: узлу ${e.node} достаются ${e.polygons.map((f) => names[f]).join(', ')}.`);
       case 'choose-splitter': return t(`Node ${e.node}: the splitter is ${names[e.polygon]} (${rule}${e.score !== null ? `, score ${e.score}` : ''}). Its line cuts the node's region in two.`, `Узел ${e.node}: разбивает ${names[e.polygon]} (${rule}${e.score !== null ? `, оценка ${e.score}` : ''}). Его прямая режет область узла надвое.`);
       case 'classify': {
-        const en = { front: 'lies in FRONT of the line', back: 'lies BEHIND the line', coplanar: 'lies ON the line: it stays in this node', spanning: 'SPANS the line: it will be cut' }[e.side];
-        const ru = { front: 'лежит СПЕРЕДИ прямой', back: 'лежит СЗАДИ прямой', coplanar: 'лежит НА прямой: остаётся в этом узле', spanning: 'ПЕРЕСЕКАЕТ прямую: будет разрезан' }[e.side];
-        return t(`${names[e.polygon]} ${en} of ${names[e.splitter]}.`, `${names[e.polygon]} ${ru} ${names[e.splitter]}.`);
+        // The splitter's name goes right after "the line", so that every case reads as a sentence.
+        const p = names[e.polygon], q = names[e.splitter];
+        const en = { front: `lies in FRONT of the line of ${q}`, back: `lies BEHIND the line of ${q}`, coplanar: `lies ON the line of ${q}: it stays in this node`, spanning: `SPANS the line of ${q}: it will be cut` }[e.side];
+        const ru = { front: `лежит СПЕРЕДИ прямой ${q}`, back: `лежит СЗАДИ прямой ${q}`, coplanar: `лежит НА прямой ${q}: остаётся в этом узле`, spanning: `ПЕРЕСЕКАЕТ прямую ${q}: будет разрезан` }[e.side];
+        return t(`${p} ${en}.`, `${p} ${ru}.`);
       }
       case 'split': return t(`Cut ${names[e.polygon]} at the line: ${names[e.front]} goes to the front list, ${names[e.back]} to the back list.`, `Режем ${names[e.polygon]} по прямой: ${names[e.front]} идёт в список «спереди», ${names[e.back]} — в список «сзади».`);
       case 'make-node': return t(

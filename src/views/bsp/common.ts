@@ -8,6 +8,7 @@ import { bspCells2, buildBsp, floorPlan, lectureFloorPlan, room, segmentScene, t
 import { record } from '../../core/trace';
 import type { AABB } from '../../core/types';
 import type { Canvas2D } from '../base/canvas2d';
+import { t } from '../base/i18n';
 import type { DiagramNode } from '../panels/tree-diagram';
 
 /** 'floor': the lecture's floor plan (eight walls, several cut by splitter=first); 'rooms': a seeded grid of rooms with doors; 'random': seeded crossing segments. */
@@ -105,9 +106,9 @@ export function drawSegment(g: CanvasRenderingContext2D, v: Canvas2D, tree: BspT
 }
 
 /** A short text on a dark rounded tag, readable over any line. */
-export function textTag(g: CanvasRenderingContext2D, text: string, x: number, y: number, colour: string, font = 'bold 12px ui-monospace, monospace'): void {
+export function textTag(g: CanvasRenderingContext2D, text: string, x: number, y: number, colour: string, font = 'bold 14px ui-monospace, monospace'): void {
   g.font = font;
-  const w = g.measureText(text).width + 8, h = 16;
+  const w = g.measureText(text).width + 8, h = 19;
   g.fillStyle = 'rgba(16, 20, 29, 0.85)';
   g.beginPath();
   g.roundRect(x - w / 2, y - h / 2, w, h, 4);
@@ -157,7 +158,7 @@ export function drawNormal(g: CanvasRenderingContext2D, v: Canvas2D, tree: BspTr
   g.lineTo(bx - 9 * Math.cos(angle - 0.45), by - 9 * Math.sin(angle - 0.45));
   g.lineTo(bx - 9 * Math.cos(angle + 0.45), by - 9 * Math.sin(angle + 0.45));
   g.closePath(); g.fill();
-  textTag(g, 'front', bx + 18 * Math.cos(angle), by + 18 * Math.sin(angle), colour, '11px ui-monospace, monospace');
+  textTag(g, t('front', 'перед'), bx + 18 * Math.cos(angle), by + 18 * Math.sin(angle), colour, '14px ui-monospace, monospace');
 }
 
 /** The eye: a filled dot with a ring, the handle a teacher drags. */
@@ -167,7 +168,7 @@ export function drawEye(g: CanvasRenderingContext2D, v: Canvas2D, x: number, y: 
   g.beginPath(); g.arc(sx, sy, 8, 0, Math.PI * 2); g.fill();
   g.strokeStyle = '#ffffff'; g.lineWidth = 2;
   g.beginPath(); g.arc(sx, sy, 8, 0, Math.PI * 2); g.stroke();
-  textTag(g, label, sx, sy - 20, '#ff6b6b', '12px ui-monospace, monospace');
+  textTag(g, label, sx, sy - 20, '#ff6b6b', '14px ui-monospace, monospace');
 }
 
 /** A legend line under a canvas: coloured swatches and words. */

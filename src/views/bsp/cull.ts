@@ -11,10 +11,12 @@ import { record } from '../../core/trace';
 import type { Vec3 } from '../../core/types';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
+import { choiceName } from '../base/choices';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
+import { kindsOfSteps } from '../kit/events';
 import { Stepper } from '../panels/stepper';
 import { TreeDiagram, type NodeMark } from '../panels/tree-diagram';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
@@ -68,7 +70,7 @@ class BspCullWidget implements Widget {
   constructor(private readonly v: Values, private readonly ctx: WidgetContext) {
     this.eye = [v.ex, v.ey, 0];
     const sceneSelect = el('select', { 'aria-label': t('scene', 'сцена'), 'data-testid': 'bsp-scene' },
-      ...BSP_2D_SCENES.map((x) => el('option', { value: x, selected: x === v.scene }, x)));
+      ...BSP_2D_SCENES.map((x) => el('option', { value: x, selected: x === v.scene }, choiceName(x))));
     sceneSelect.addEventListener('change', () => { this.v.scene = sceneSelect.value; this.rebuild(0); });
     const number = (key: 'fov' | 'far', label: string, min: number, max: number, stepSize: number) => {
       const input = el('input', { type: 'number', min, max, step: stepSize, value: this.v[key], 'aria-label': label, 'data-testid': `bsp-${key}`, style: 'width: 5em' });
@@ -158,6 +160,7 @@ class BspCullWidget implements Widget {
       this.error.textContent = (error as Error).message;
       return;
     }
+    this.stepper.events(kindsOfSteps(this.events));
     this.cursor.reset(this.events.length, step);
     this.show();
   }
@@ -182,7 +185,11 @@ class BspCullWidget implements Widget {
     const e = this.event();
     const { status, painted } = this.statuses();
     this.code.show(e?.step ?? null);
-    this.stepper.caption(this.caption(e));
+    const r0 = this.result!, done = this.cursor.index === this.cursor.length && this.cursor.length > 0;
+    // The last step says the walk's result, not only what its last node did.
+    this.stepper.caption(done ? `${this.caption(e)} ${t(
+      `Done: ${painted.length} of ${r0.fragments} segments drawn; ${r0.visited} nodes visited, ${r0.culledSubtrees} subtrees culled.`,
+      `Готово: нарисовано ${painted.length} из ${r0.fragments} отрезков; посещено узлов ${r0.visited}, отсечено поддеревьев ${r0.culledSubtrees}.`)}` : this.caption(e));
     const marks = new Map<number, NodeMark>();
     for (const [node, s] of status) marks.set(node, s === 'culled' ? 'culled' : s === 'accepted' ? 'hit' : 'visited');
     if (e) marks.set(e.node, 'current');

@@ -9,11 +9,13 @@ import { record } from '../../core/trace';
 import type { Vec3 } from '../../core/types';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
+import { choiceName } from '../base/choices';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
 import { StackPanel } from '../panels/stack-panel';
 import { StatePanel } from '../panels/state-panel';
+import { kindsOfSteps } from '../kit/events';
 import { Stepper } from '../panels/stepper';
 import { TreeDiagram, type NodeMark } from '../panels/tree-diagram';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
@@ -72,10 +74,10 @@ class BspPainterWidget implements Widget {
   constructor(private readonly v: Values, private readonly ctx: WidgetContext) {
     this.eye = [v.ex, v.ey, 0];
     const orderSelect = el('select', { 'aria-label': t('order', 'порядок'), 'data-testid': 'bsp-order-select' },
-      ...['far-to-near', 'near-to-far'].map((x) => el('option', { value: x, selected: x === v.order }, x)));
+      ...['far-to-near', 'near-to-far'].map((x) => el('option', { value: x, selected: x === v.order }, choiceName(x))));
     orderSelect.addEventListener('change', () => { this.v.order = orderSelect.value; this.rerecord(Number.MAX_SAFE_INTEGER); });
     const sceneSelect = el('select', { 'aria-label': t('scene', 'сцена'), 'data-testid': 'bsp-scene' },
-      ...BSP_2D_SCENES.map((x) => el('option', { value: x, selected: x === v.scene }, x)));
+      ...BSP_2D_SCENES.map((x) => el('option', { value: x, selected: x === v.scene }, choiceName(x))));
     sceneSelect.addEventListener('change', () => { this.v.scene = sceneSelect.value; this.rebuild(0); });
     this.view = new Canvas2D({ world: WORLD2, yUp: true, label: t('The floor plan, the eye and the painting order', 'План, глаз и порядок рисования'), height: 460 });
     this.view.draw = (g, c) => this.draw(g, c);
@@ -141,6 +143,7 @@ class BspPainterWidget implements Widget {
       return;
     }
     this.element.dataset.order = this.order.join(',');
+    this.stepper.events(kindsOfSteps(this.events));
     this.cursor.reset(this.events.length, step);
     this.show();
   }
@@ -169,7 +172,11 @@ class BspPainterWidget implements Widget {
     const names = this.built.names, tree = this.built.tree;
     const painted = this.paintedSoFar();
     this.code.show(e?.step ?? null);
-    this.stepper.caption(this.caption(e));
+    const done = this.cursor.index === this.cursor.length && this.cursor.length > 0;
+    // The last step says the result: every segment painted, in which order.
+    this.stepper.caption(done ? `${this.caption(e)} ${this.v.order === 'near-to-far'
+      ? t(`Done: all ${painted.length} segments painted, nearest first.`, `Готово: нарисованы все ${painted.length} отрезков, ближние первыми.`)
+      : t(`Done: all ${painted.length} segments painted, farthest first: the nearer ones cover the farther.`, `Готово: нарисованы все ${painted.length} отрезков, дальние первыми: ближние закрывают дальние.`)}` : this.caption(e));
     const visit = this.lastVisit();
     this.stack.show((visit?.stack ?? []).map((s) => ({
       label: s.action === 'visit' ? t(`visit ${s.node}`, `обойти ${s.node}`) : t(`paint ${s.node}`, `рисовать ${s.node}`),

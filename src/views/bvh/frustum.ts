@@ -18,6 +18,7 @@ import { el } from '../base/dom';
 import { t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
+import { kindsOfSteps } from '../kit/events';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { decodeBvh, depthColor, type BvhViewNode } from './model';
@@ -130,6 +131,7 @@ class BvhFrustumWidget implements Widget {
   private rerecord(step: number): void {
     const planes = frustumFromCamera(this.camera());
     this.events = record<BvhFrustumEvent, unknown>((trace) => cullBvhFrustum(this.bvh, planes, trace)).events;
+    this.stepper.events(kindsOfSteps(this.events));
     this.cursor.reset(this.events.length, step);
     this.show();
   }

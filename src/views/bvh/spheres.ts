@@ -15,6 +15,7 @@ import { el } from '../base/dom';
 import { t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
+import { kindsOfSteps } from '../kit/events';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { decodeBvh, depthColor, type BvhViewNode } from './model';
@@ -90,6 +91,7 @@ class BvhSpheresWidget implements Widget {
     this.sphereCounters = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
     traverseBvhStack(this.scene.bvh, this.ray, false, undefined, this.boxCounters);
     this.events = record<BvhSphereEvent, unknown>((trace) => traverseSphereTree(this.spheres, this.scene.bvh, this.ray, false, trace, this.sphereCounters)).events;
+    this.stepper.events(kindsOfSteps(this.events));
     this.cursor.reset(this.events.length, step);
     this.show();
   }
@@ -103,7 +105,14 @@ class BvhSpheresWidget implements Widget {
       [t('nodes visited: spheres / boxes', 'посещено узлов: сферы / боксы'), `${this.sphereCounters.nodesVisited} / ${this.boxCounters.nodesVisited}`],
       [t('primitives tested: spheres / boxes', 'проверено примитивов: сферы / боксы'), `${this.sphereCounters.trianglesTested} / ${this.boxCounters.trianglesTested}`],
     ]);
-    this.stepper.caption(e ? t(`Sphere tree: ${e.step}${'node' in e ? ` at node ${e.node}` : ''}.`, `Дерево сфер: ${e.step}${'node' in e ? `, узел ${e.node}` : ''}.`) : t('Press → to step the ray through the sphere tree.', 'Нажмите →, чтобы провести луч через дерево сфер.'));
+    // The last step ('done') says the result: the hit and the work of both trees.
+    if (e?.step === 'done') {
+      const sc = this.sphereCounters, bc = this.boxCounters;
+      this.stepper.caption((e.triangle >= 0
+        ? t(`Done: the ray hits wall ${e.triangle >> 1} at t = ${e.t.toFixed(3)}.`, `Готово: луч попадает в стену ${e.triangle >> 1} при t = ${e.t.toFixed(3)}.`)
+        : t('Done: the ray hits nothing.', 'Готово: луч ни во что не попал.'))
+        + t(` Spheres: ${sc.nodesVisited} nodes visited, boxes: ${bc.nodesVisited}.`, ` Сферы: посещено узлов ${sc.nodesVisited}, боксы: ${bc.nodesVisited}.`));
+    } else this.stepper.caption(e ? t(`Sphere tree: ${e.step}${'node' in e ? ` at node ${e.node}` : ''}.`, `Дерево сфер: ${SPHERE_STEP_RU[e.step] ?? e.step}${'node' in e ? `, узел ${e.node}` : ''}.`) : t('Press → to step the ray through the sphere tree.', 'Нажмите →, чтобы провести луч через дерево сфер.'));
     this.boxesView.requestDraw();
     this.spheresView.requestDraw();
     this.ctx.onState?.({ ...this.v, step: this.cursor.index });
@@ -135,3 +144,8 @@ class BvhSpheresWidget implements Widget {
     drawRay(g, view, this.ray, 3 / len, []);
   }
 }
+
+/** The sphere tree's events (core's SPHERE_STEPS) as a Russian caption names them. */
+const SPHERE_STEP_RU: Record<string, string> = {
+  root: 'корень', visit: 'обход узла', push: 'push (в стек)', pop: 'pop (из стека)', 'leaf-test': 'проверка листа', hit: 'попадание', done: 'готово',
+};

@@ -117,4 +117,13 @@ export const S = {
       `Both done, but the hits differ: skip links ${hit}, stack ${stack ?? 'nothing'}.`,
       `Оба закончили, но попадания разные: skip-ссылки — ${hit}, стек — ${stack ?? 'ничего'}.`),
   },
+  /** The exercise (exercise=1, on the stack walk): which child the walk goes into next. */
+  exercise: {
+    prompt: (node: number, left: number, right: number) => t(
+      `Node ${node}: the ray is tested against the boxes of its children ${left} and ${right}. Which one does the walk go into next (the nearer entry, if both are hit)?`,
+      `Узел ${node}: луч проверяется по боксам его потомков ${left} и ${right}. В какой из них обход пойдёт дальше (если задеты оба — в тот, куда вход ближе)?`),
+    left: (n: number) => t(`the left child ${n}`, `левый потомок ${n}`),
+    right: (n: number) => t(`the right child ${n}`, `правый потомок ${n}`),
+    none: () => t('neither: both boxes are missed, pop', 'никакой: оба бокса мимо, снимаем со стека'),
+  },
 };

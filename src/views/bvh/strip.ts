@@ -7,6 +7,7 @@
  * a hit, hollow on a miss; below them a pointer for where each walk is.
  */
 import { el } from '../base/dom';
+import { t } from '../base/i18n';
 import type { BvhViewNode } from './model';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -69,7 +70,7 @@ export class NodeStrip {
       rect.setAttribute('width', String(CELL - 4)); rect.setAttribute('height', '24'); rect.setAttribute('rx', '3');
       const text = document.createElementNS(SVG, 'text');
       text.setAttribute('x', String((CELL - 4) / 2)); text.setAttribute('y', '16');
-      text.textContent = i === n ? 'end' : String(i);
+      text.textContent = i === n ? t('end', 'конец') : String(i);
       g.append(rect, text);
       g.setAttribute('class', i === n ? 'strip-cell end' : nodes[i].leaf ? 'strip-cell leaf' : 'strip-cell');
       this.svg.append(g);
@@ -99,7 +100,7 @@ export class NodeStrip {
         this.svg.append(p);
         return p;
       };
-      this.pointers = { skip: pointer('skip', 'skip'), stack: pointer('stack', 'stack') };
+      this.pointers = { skip: pointer('skip', 'skip'), stack: pointer('stack', t('stack', 'стек')) };
     }
   }
 

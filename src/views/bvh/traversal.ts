@@ -18,6 +18,8 @@ import type { AABB, Ray } from '../../core/types';
 import type { Canvas2D, WorldRect } from '../base/canvas2d';
 import { el, selectField } from '../base/dom';
 import { RAY_LINK_PARAMS, rayAcross } from '../base/ray-link';
+import { kindsOfSteps, type EventKind } from '../kit/events';
+import { EXERCISE_PARAMS, type ExerciseValues, type Question } from '../kit/exercise';
 import { SteppedWidget, type Frame, type SteppedValues } from '../kit/stepped-widget';
 import { TreeDiagram } from '../panels/tree-diagram';
 import { defineWidget, type WidgetContext } from '../widget';
@@ -46,12 +48,13 @@ export const bvhTraversalWidget = defineWidget({
     mesh: { kind: 'enum', default: 'bunny', values: ['torus', 'teapot', 'bunny'] },
     depth: { kind: 'int', default: 3, min: 0, max: 30 },
     ...RAY_LINK_PARAMS,
+    ...EXERCISE_PARAMS,
     step: { kind: 'int', default: 0, min: 0, max: 1 << 20 },
   },
   create: (values, ctx) => new BvhTraversalWidget(values, ctx),
 });
 
-type Values = SteppedValues & { mode: string; builder: string; count: number; seed: number; mesh: string; depth: number };
+type Values = SteppedValues & ExerciseValues & { mode: string; builder: string; count: number; seed: number; mesh: string; depth: number };
 
 /** The walks of one recording, by kind (the ones on screen), and the lockstep timeline's length. */
 interface Recording { length: number; walks: Partial<Record<TrackKind, TraversalEvent[]>> }
@@ -186,6 +189,28 @@ class BvhTraversalWidget extends SteppedWidget<Values, Recording> {
     }
     markSingle(this.diagram, this.strip, states[0]);
     return { caption: eventCaption(states[0].event, this.nodes.length, this.is3d) };
+  }
+
+  /** The jumps and marks: the stack walk's events where it is shown (its pushes and pops), else the skip walk's. */
+  protected override kinds(): (EventKind | null)[] {
+    const { stack, skip } = this.recording.walks;
+    const a = stack ? kindsOfSteps(stack) : [], b = skip ? kindsOfSteps(skip) : [];
+    return Array.from({ length: this.recording.length }, (_, i) => a[i] ?? b[i] ?? null);
+  }
+
+  /** The exercise (on the stack walk): before a node's two children are tested, which one the walk goes into. */
+  protected override question(index: number): Question | null {
+    const next = this.recording.walks.stack?.[index];
+    if (next?.step !== 'visit') return null;
+    const x = S.exercise;
+    const both = Number.isFinite(next.tLeft) && Number.isFinite(next.tRight);
+    const answer = both ? (next.tLeft <= next.tRight ? 'left' : 'right')
+      : Number.isFinite(next.tLeft) ? 'left' : Number.isFinite(next.tRight) ? 'right' : 'none';
+    return {
+      prompt: x.prompt(next.node, next.left, next.right),
+      choices: [{ id: 'left', label: x.left(next.left) }, { id: 'right', label: x.right(next.right) }, { id: 'none', label: x.none() }],
+      answer,
+    };
   }
 
   private drawTrack(g: CanvasRenderingContext2D, view: Canvas2D, kind: TrackKind): void {

@@ -17,6 +17,7 @@ import type { Canvas2D } from '../base/canvas2d';
 import { fmt } from '../base/draw2d';
 import { el } from '../base/dom';
 import { RAY_LINK_PARAMS, rayAcross } from '../base/ray-link';
+import { EXERCISE_PARAMS, type ExerciseValues, type Question } from '../kit/exercise';
 import { SteppedWidget, type Frame, type SteppedValues } from '../kit/stepped-widget';
 import { defineWidget, type WidgetContext } from '../widget';
 import { drawGrid2d } from './draw2d';
@@ -33,12 +34,13 @@ export const gridDdaWidget = defineWidget({
     resolution: { kind: 'int', default: 8, min: 1, max: 64 },
     mesh: { kind: 'enum', default: 'teapot', values: ['teapot', 'torus'] },
     ...RAY_LINK_PARAMS,
+    ...EXERCISE_PARAMS,
     step: { kind: 'int', default: 0, min: 0, max: 1 << 20 },
   },
   create: (values, ctx) => new GridDdaWidget(values, ctx),
 });
 
-type Values = SteppedValues & { resolution: number; mesh: string };
+type Values = SteppedValues & ExerciseValues & { resolution: number; mesh: string };
 
 const WORLD = { minX: -0.22, minY: -0.04, maxX: 1.04, maxY: 1.04 };
 
@@ -131,6 +133,39 @@ class GridDdaWidget extends SteppedWidget<Values, GridTraversalEvent[]> {
       }
       case 'leave-grid': return c.leaveGrid(cell(e.cell), s.best !== null);
     }
+  }
+
+  /** The exercise: before each DDA step, the cells one step along each axis the ray moves on; the trace's step is the answer. */
+  protected override question(index: number): Question | null {
+    const next = this.recording[index];
+    if (next?.step !== 'step') return null;
+    const dims = this.is3d ? 3 : 2;
+    const cell = (c: readonly number[]) => `(${c.slice(0, dims).join(', ')})`;
+    const choices = [0, 1, 2].slice(0, dims).filter((k) => this.ray.direction[k] !== 0).map((k) => {
+      const to = next.from.slice() as number[];
+      to[k] += Math.sign(this.ray.direction[k]);
+      return { id: String(k), label: S.exercise.along(AXES[k], cell(to)) };
+    });
+    return { prompt: S.exercise.prompt(cell(next.from)), choices, answer: String(next.axis) };
+  }
+
+  /** A click in the picture while a question is open: the axis whose neighbour cell was clicked, if any. */
+  protected override pick(x: number, y: number): string | null {
+    const next = this.recording[this.cursor.index];
+    if (!this.grid || next?.step !== 'step' || this.is3d) return null;
+    const { min } = this.grid.data.bounds, [cx, cy] = this.grid.data.cellSize;
+    const i = Math.floor((x - min[0]) / cx), j = Math.floor((y - min[1]) / cy);
+    for (const k of [0, 1]) {
+      const to = [next.from[0], next.from[1]];
+      to[k] += Math.sign(this.ray.direction[k]);
+      if (this.ray.direction[k] !== 0 && to[0] === i && to[1] === j) return String(k);
+    }
+    return null;
+  }
+
+  protected override outcome(): string {
+    const best = gridWalk(this.recording, this.recording.length).best;
+    return best ? S.caption.done(S.triangle(best.triangle, this.is3d), fmt(best.t), this.pointAt(best.t)) : S.caption.done(null, '', '');
   }
 
   private walkNow(): GridWalk {

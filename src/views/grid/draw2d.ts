@@ -54,7 +54,7 @@ function drawWalls(g: CanvasRenderingContext2D, view: Canvas2D, s: GridWalk): vo
     const dash = skipped.has(i) && !hit && !tested.has(i) ? [8, 5] : [];
     line(g, view, w.a[0], w.a[1], w.b[0], w.b[1], color, hit || tested.has(i) || skipped.has(i) ? 4 : 2.5, dash);
     const mx = (w.a[0] + w.b[0]) / 2, my = (w.a[1] + w.b[1]) / 2;
-    label(g, view, mx, my + 0.025, skipped.has(i) ? S.wallSkipped(i) : S.wall(i), color, 11);
+    label(g, view, mx, my + 0.025, skipped.has(i) ? S.wallSkipped(i) : S.wall(i), color);
   });
 }
 
@@ -73,6 +73,6 @@ function drawDeltas(g: CanvasRenderingContext2D, view: Canvas2D, ray: Ray, tMax:
     line(g, view, ox + dx * t0, oy + dy * t0, ox + dx * t0 + px, oy + dy * t0 + py, colors[a], 1);
     line(g, view, ox + dx * t1, oy + dy * t1, ox + dx * t1 + px, oy + dy * t1 + py, colors[a], 1);
     const tm = (t0 + t1) / 2;
-    label(g, view, ox + dx * tm + px * 1.6, oy + dy * tm + py * 1.6, `tDelta.${AXES[a]} = ${fmt(tDelta[a], 3)}`, colors[a], 11);
+    label(g, view, ox + dx * tm + px * 1.6, oy + dy * tm + py * 1.6, `tDelta.${AXES[a]} = ${fmt(tDelta[a], 3)}`, colors[a]);
   }
 }

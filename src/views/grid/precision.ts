@@ -128,7 +128,7 @@ class GridPrecisionWidget implements Widget {
       el('table', { class: 'data-table' },
         el('thead', {}, el('tr', {}, ...head.map((h) => el('th', { scope: 'col' }, h)))),
         el('tbody', {}, ...report.rows.map((r) => el('tr', { 'data-testid': 'precision-row' },
-          el('th', { scope: 'row' }, r.walk),
+          el('th', { scope: 'row' }, walkName(r.walk)),
           el('td', { class: r.diverged ? 'bad' : 'good' }, `${r.diverged} / ${r.rays}`),
           el('td', {}, r.diverged ? String(r.min) : '—'),
           el('td', {}, r.median < report.cells ? String(r.median) : `≥ ${report.cells}`))))),
@@ -175,4 +175,11 @@ class GridPrecisionWidget implements Widget {
     g.fillText(t(`cells ${from}–${to - 1} of ${count}: white outline = exact path, orange = float32 (red: off the path), blue dot = float64, green dot = integer`,
       `ячейки ${from}–${to - 1} из ${count}: белая рамка — точный путь, оранжевые — float32 (красные — вне пути), синяя точка — float64, зелёная — целочисленный`), lx, ly);
   }
+}
+
+/** A walk's name from core's report ("integer, 16 fraction bits") in the interface's language. */
+function walkName(name: string): string {
+  const bits = /^integer, (\d+) fraction bits$/.exec(name);
+  if (bits) return t(name, `целочисленный, ${bits[1]} бит дроби`);
+  return name;
 }

@@ -71,5 +71,15 @@ export const S = {
     leaveGrid: (cell: string, nearer: boolean) => t(
       `The next step leaves the grid from ${cell}: the ray hits nothing${nearer ? ' nearer' : ''}.`,
       `Следующий шаг выводит из сетки из ${cell}: луч ни во что не попал.`),
+    done: (tri: string | null, at: string, point: string) => (tri === null
+      ? t('Result: the walk is over and the ray hits nothing in the grid.', 'Итог: обход закончен, луч ни во что в сетке не попал.')
+      : t(`Result: the ray hits triangle ${tri} at t = ${at}, at the point ${point}.`, `Итог: луч попадает в треугольник ${tri} при t = ${at}, в точке ${point}.`)),
+  },
+  /** The exercise (exercise=1): which cell the DDA enters next. */
+  exercise: {
+    prompt: (cell: string) => t(
+      `The walk is done with cell ${cell}. Which cell does the DDA enter next? Compare tMax per axis (click the cell, or choose).`,
+      `Ячейка ${cell} пройдена. В какую ячейку DDA войдёт дальше? Сравните tMax по осям (щёлкните ячейку или выберите).`),
+    along: (axis: string, cell: string) => t(`along ${axis}: ${cell}`, `по ${axis}: ${cell}`),
   },
 };

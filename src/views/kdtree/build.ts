@@ -17,6 +17,7 @@ import { el, selectField } from '../base/dom';
 import { t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
+import { kindsOfSteps } from '../kit/events';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { depthColor } from './model';
@@ -115,6 +116,7 @@ class KdBuildWidget implements Widget {
     const fresh = new CodePanel(...SOURCES[this.v.strategy]);
     this.codeSlot.replaceChildren(fresh.element);
     this.code = fresh;
+    this.stepper.events(kindsOfSteps(this.events));
     this.cursor.reset(this.events.length, step);
     this.show();
   }
@@ -146,7 +148,7 @@ class KdBuildWidget implements Widget {
     const { node } = this.focus();
     this.state.show([
       [t('step', 'шаг'), e?.step ?? t('(start)', '(начало)')],
-      [t('node', 'узел'), node ? node.path || 'root' : '—'],
+      [t('node', 'узел'), node ? node.path || t('root', 'корень') : '—'],
       [t('primitives in the cell', 'примитивов в ячейке'), node?.count ?? '—'],
       ...(e?.step === 'split' ? [
         [t('chosen plane', 'выбранная плоскость'), `${'xyz'[e.axis]} = ${e.position.toFixed(4)}`] as [string, string],
@@ -156,7 +158,11 @@ class KdBuildWidget implements Widget {
       ...(e?.step === 'leaf' ? [[t('leaf because', 'лист, потому что'), e.reason] as [string, string]] : []),
       [t('splits / leaves so far', 'разбиений / листьев'), `${splits} / ${leaves}`],
     ]);
-    this.stepper.caption(this.caption(e));
+    // The last step says what was built, not only what its last node became.
+    const last = this.cursor.index === this.cursor.length && this.cursor.length > 0;
+    const depth = Math.max(0, ...done.filter((x) => x.step === 'node').map((x) => (x.step === 'node' ? x.depth : 0)));
+    this.stepper.caption(last ? `${this.caption(e)} ${t(`Done: the tree has ${splits} split(s) and ${leaves} leaves, depth ${depth}.`,
+      `Готово: в дереве разбиений ${splits}, листьев ${leaves}, глубина ${depth}.`)}` : this.caption(e));
     this.view.requestDraw();
     this.plot.requestDraw();
     this.ctx.onState?.({ ...this.v, step: this.cursor.index });
@@ -164,7 +170,7 @@ class KdBuildWidget implements Widget {
 
   private caption(e: KdBuildEvent | null): string {
     if (!e) return t('Press → to take up the root cell.', 'Нажмите →, чтобы взять корневую ячейку.');
-    const node = e.path || 'root';
+    const node = e.path || t('root', 'корень');
     switch (e.step) {
       case 'node': return t(`Node ${node}: a cell with ${e.count} primitive(s) at depth ${e.depth}.`, `Узел ${node}: ячейка с примитивами (${e.count}) на глубине ${e.depth}.`);
       case 'candidates': return t(`Node ${node}: ${e.positions.length} candidate plane(s) on ${'xyz'[e.axis]}, each with its cost (right).`, `Узел ${node}: плоскостей-кандидатов на оси ${'xyz'[e.axis]}: ${e.positions.length}, у каждой своя стоимость (справа).`);
@@ -216,7 +222,7 @@ class KdBuildWidget implements Widget {
     g.strokeRect(x0, y1, x1 - x0, y0 - y1);
     const [, ly] = view.toScreen(0, Y(leafCost));
     g.save(); g.setLineDash([6, 4]); g.strokeStyle = '#f07178'; g.beginPath(); g.moveTo(x0, ly); g.lineTo(x1, ly); g.stroke(); g.restore();
-    g.fillStyle = '#f07178'; g.font = '12px ui-monospace, monospace'; g.textAlign = 'left';
+    g.fillStyle = '#f07178'; g.font = '14px ui-monospace, monospace'; g.textAlign = 'left';
     g.fillText(t(`leaf ${leafCost.toFixed(1)}`, `лист ${leafCost.toFixed(1)}`), x0 + 6, ly - 6);
     for (const c of candidates) {
       const colour = c.axis === 0 ? '#5fb3ff' : '#9be37a';

@@ -4,15 +4,18 @@
  * all), its size, and what the cost predicts: nodes visited and primitives
  * tested per ray, counted on the same seeded rays, each hit checked against
  * brute force.
+ *
+ * The work runs in a worker (compare-worker.ts): 2000 boxes and 100 000 rays
+ * are seconds of building and 10^9 primitive tests, so the rows fill in as the
+ * builds finish, a bar shows how far the rays are, and Cancel stops it; each
+ * row then counts the rays it traced.
  */
-import { KdScene2, type KdBuildOptions } from '../../core/kdtree';
-import { mulberry32 } from '../../core/random';
-import type { Ray } from '../../core/types';
 import { Canvas2D } from '../base/canvas2d';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
+import { markBusy } from '../base/ready';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
-import { decodeKdTree } from './model';
+import { type CompareJob, type CompareMessage, type Counts } from './compare-work';
 import { scene2, type Scene2Name } from './scenes';
 import { drawPrimitives, drawRoot, drawSplits } from './draw2d';
 
@@ -31,82 +34,147 @@ export const kdCompareWidget = defineWidget({
   },
 });
 
-const BUILDS: { label: string; options: KdBuildOptions }[] = [
-  { label: 'centre', options: { strategy: 'centre' } },
-  { label: 'median', options: { strategy: 'median' } },
-  { label: 'SAH (full formula)', options: { strategy: 'sah', costModel: 'full' } },
-  { label: 'SAH (lecture formula)', options: { strategy: 'sah', costModel: 'lecture' } },
-  { label: 'binned SAH (32 bins)', options: { strategy: 'binned', bins: 32 } },
+/** The builds' names, in the order of compare-work.ts's BUILD_OPTIONS. */
+const BUILD_NAMES = [
+  () => t('centre', 'центр'), () => t('median', 'медиана'), () => t('SAH (full formula)', 'SAH (полная формула)'),
+  () => t('SAH (lecture formula)', 'SAH (формула лекции)'), () => t('binned SAH (32 bins)', 'SAH по корзинам (32 корзины)'),
 ];
 
-interface Values { scene: string; count: number; seed: number; rays: number }
+/** One build's row: its cells, filled when the worker has built the tree and as its rays are counted. */
+interface Row { tr: HTMLElement; cells: HTMLElement[]; counts: Counts | null; built: boolean }
 
 class KdCompareWidget implements Widget {
   readonly element: HTMLElement;
   private readonly views: Canvas2D[] = [];
+  private readonly captions: HTMLElement[] = [];
+  private readonly rows: Row[];
+  private readonly progress = el('progress', { max: 1, value: 0, 'data-testid': 'kd-compare-progress' });
+  private readonly progressText = el('span', { 'data-testid': 'kd-compare-progress-text' });
+  private readonly cancel = el('button', { type: 'button', 'data-testid': 'kd-compare-cancel' }, t('Cancel', 'Отменить'));
+  private readonly progressRow = el('div', { class: 'kd-compare-progress', role: 'status' }, this.progress, this.progressText, this.cancel);
+  private readonly scene;
+  private worker: Worker | null = null;
 
-  constructor(v: Values, ctx: WidgetContext) {
-    const scene = scene2(v.scene as Scene2Name, v.count, v.seed, 'sah');
-    const input = scene.boxes ? { boxes: scene.boxes } : { segments: scene.segments! };
-    const rays = seededRays(v.rays, v.seed);
-    const rows: HTMLElement[] = [];
-    const pictures: HTMLElement[] = [];
-    for (const build of BUILDS) {
-      const kd = new KdScene2(input, { ...build.options, dims: 2 as const });
-      const stats = kd.stats();
-      let visited = 0, tested = 0, wrong = 0;
-      for (const ray of rays) {
-        const before = [kd.scratch.nodesVisited, kd.scratch.trianglesTested];
-        const hit = kd.intersect(ray);
-        visited += kd.scratch.nodesVisited - before[0];
-        tested += kd.scratch.trianglesTested - before[1];
-        const brute = kd.intersectBrute(ray);
-        if ((hit === null) !== (brute === null) || (hit && brute && hit.t !== brute.t)) wrong++;
-      }
-      rows.push(el('tr', { 'data-testid': 'kd-compare-row' },
-        el('th', { scope: 'row' }, build.label),
-        el('td', {}, stats.sahCost.toFixed(1)),
-        el('td', {}, String(stats.nodes)),
-        el('td', {}, String(stats.leaves)),
-        el('td', {}, String(stats.maxDepth)),
-        el('td', {}, (visited / rays.length).toFixed(2)),
-        el('td', {}, (tested / rays.length).toFixed(2)),
-        el('td', { class: wrong ? 'bad' : 'good' }, wrong ? t(`${wrong} differ!`, `расходятся: ${wrong}!`) : t('all agree', 'все совпали'))));
-      const view = new Canvas2D({ world: { minX: -0.02, minY: -0.02, maxX: 1.02, maxY: 1.02 }, yUp: true, navigable: false, label: build.label, height: 220 });
-      const nodes = decodeKdTree(kd.tree);
-      view.draw = (g, c) => { drawRoot(g, c, nodes[0]); drawSplits(g, c, nodes); drawPrimitives(g, c, scene, new Set(), -1); };
+  constructor(private readonly v: CompareJob, ctx: WidgetContext) {
+    this.scene = scene2(v.scene as Scene2Name, v.count, v.seed, 'sah');
+    this.rows = BUILD_NAMES.map((name) => {
+      const cells = [0, 1, 2, 3, 4, 5, 6].map(() => el('td', {}, '…'));
+      return { tr: el('tr', { 'data-testid': 'kd-compare-row' }, el('th', { scope: 'row' }, name()), ...cells), cells, counts: null, built: false };
+    });
+    const pictures = BUILD_NAMES.map((name) => {
+      const view = new Canvas2D({ world: { minX: -0.02, minY: -0.02, maxX: 1.02, maxY: 1.02 }, yUp: true, navigable: false, label: name(), height: 220 });
+      view.draw = (g, c) => drawPrimitives(g, c, this.scene, new Set(), -1);
       this.views.push(view);
-      pictures.push(el('figure', {}, view.element, el('figcaption', {}, build.label)));
-    }
+      const caption = el('figcaption', {}, name());
+      this.captions.push(caption);
+      return el('figure', {}, view.element, caption);
+    });
     const head = ['build', 'SAH cost', 'nodes', 'leaves', 'depth', 'nodes / ray', 'primitives / ray', 'vs brute force'];
     const headRu = ['построение', 'SAH-стоимость', 'узлов', 'листьев', 'глубина', 'узлов / луч', 'примитивов / луч', 'против полного перебора'];
+    const sceneName = v.scene === 'boxes' ? t('boxes', 'прямоугольников') : t('segments', 'отрезков');
     this.element = el('div', { class: 'widget kd-compare', 'data-widget': 'kd-compare' },
       el('p', { class: 'widget-lead' }, t(
-        `${v.count} ${v.scene}, ${v.rays} random rays through the scene, the same for every build. The SAH cost predicts the work a ray does; the last columns count it.`,
-        `${v.count} примитивов (${v.scene}), ${v.rays} случайных лучей через сцену, одни и те же для всех построений. SAH-стоимость предсказывает работу луча; последние столбцы её считают.`)),
-      el('table', { class: 'data-table' }, el('thead', {}, el('tr', {}, ...head.map((h, i) => el('th', { scope: 'col' }, t(h, headRu[i]))))), el('tbody', {}, ...rows)),
+        `${v.count} ${sceneName}, ${v.rays} random rays through the scene, the same for every build. The SAH cost predicts the work a ray does; the last columns count it.`,
+        `${v.count} ${sceneName}, ${v.rays} случайных лучей через сцену, одни и те же для всех построений. SAH-стоимость предсказывает работу луча; последние столбцы её считают.`)),
+      this.progressRow,
+      el('table', { class: 'data-table' }, el('thead', {}, el('tr', {}, ...head.map((h, i) => el('th', { scope: 'col' }, t(h, headRu[i]))))),
+        el('tbody', {}, ...this.rows.map((row) => row.tr))),
       el('div', { class: 'pictures compare-pictures' }, ...pictures));
+    this.cancel.addEventListener('click', () => this.stop(true));
+    this.start();
     void ctx;
   }
 
   dispose(): void {
+    this.worker?.terminate();
+    this.worker = null;
     for (const v of this.views) v.dispose();
   }
-}
 
-/** Rays between random points on the border of the unit square grown by 10%: every ray crosses the scene. */
-function seededRays(count: number, seed: number): Ray[] {
-  const random = mulberry32(seed * 7919 + 1);
-  const border = (): [number, number] => {
-    const s = random() * 4, u = s % 1;
-    const p: [number, number] = s < 1 ? [u, 0] : s < 2 ? [1, u] : s < 3 ? [1 - u, 1] : [0, 1 - u];
-    return [p[0] * 1.2 - 0.1, p[1] * 1.2 - 0.1];
-  };
-  const rays: Ray[] = [];
-  while (rays.length < count) {
-    const a = border(), b = border();
-    const dx = b[0] - a[0], dy = b[1] - a[1];
-    if (Math.hypot(dx, dy) > 0.05) rays.push({ origin: [a[0], a[1], 0], direction: [dx, dy, 0] });
+  private start(): void {
+    markBusy(this.element, true);
+    this.say(0, t('Building the trees…', 'Строю деревья…'));
+    const worker = new Worker(new URL('./compare-worker.ts', import.meta.url), { type: 'module' });
+    this.worker = worker;
+    worker.onmessage = (event: MessageEvent<CompareMessage>) => this.receive(event.data);
+    worker.onerror = (event) => { event.preventDefault(); this.fail(event.message || t('the comparison worker failed', 'рабочий поток сравнения упал')); };
+    worker.postMessage({ scene: this.v.scene, count: this.v.count, seed: this.v.seed, rays: this.v.rays } satisfies CompareJob);
   }
-  return rays;
+
+  private receive(m: CompareMessage): void {
+    if (!this.worker) return;
+    const total = BUILD_NAMES.length * this.v.rays;
+    switch (m.type) {
+      case 'building': {
+        const done = m.build * this.v.rays;
+        this.say(done / total, t(`Building ${BUILD_NAMES[m.build]()} (${m.build + 1} of ${BUILD_NAMES.length})… ${done} of ${total} ray walks done`,
+          `Строю: ${BUILD_NAMES[m.build]()} (${m.build + 1} из ${BUILD_NAMES.length})… готово ${done} из ${total} проходов лучей`));
+        break;
+      }
+      case 'built': {
+        const row = this.rows[m.build];
+        row.built = true;
+        [m.sahCost.toFixed(1), String(m.nodes), String(m.leaves), String(m.maxDepth)].forEach((text, i) => { row.cells[i].textContent = text; });
+        const view = this.views[m.build], tree = m.tree;
+        if (tree) {
+          view.draw = (g, c) => { drawRoot(g, c, tree[0]); drawSplits(g, c, tree); drawPrimitives(g, c, this.scene, new Set(), -1); };
+          view.requestDraw();
+        } else {
+          this.captions[m.build].textContent = t(`${BUILD_NAMES[m.build]()} (${m.nodes} nodes: too many to draw)`, `${BUILD_NAMES[m.build]()} (узлов ${m.nodes}: слишком много, чтобы нарисовать)`);
+        }
+        break;
+      }
+      case 'counts': {
+        this.rows[m.build].counts = m.counts;
+        this.showCounts(this.rows[m.build], false);
+        const done = m.build * this.v.rays + m.counts.rays;
+        this.say(done / total, t(`Tracing: ${done} of ${total} ray walks (each checked by brute force)`, `Трассировка: ${done} из ${total} проходов лучей (каждый проверяется полным перебором)`));
+        break;
+      }
+      case 'done': this.stop(false); break;
+      case 'error': this.fail(m.message); break;
+    }
+  }
+
+  /** Ends the work: done (the bar goes) or cancelled (the bar stays, saying how far it got, and each row how many rays it traced). */
+  private stop(cancelled: boolean): void {
+    this.worker?.terminate();
+    this.worker = null;
+    this.cancel.hidden = true;
+    if (cancelled) {
+      const done = this.rows.reduce((sum, row) => sum + (row.counts?.rays ?? 0), 0);
+      this.progressText.textContent = t(`Cancelled after ${done} of ${BUILD_NAMES.length * this.v.rays} ray walks; each row counts the rays it traced.`,
+        `Отменено после ${done} из ${BUILD_NAMES.length * this.v.rays} проходов лучей; каждая строка считает свои оттрассированные лучи.`);
+      for (const row of this.rows) this.showCounts(row, true);
+    } else {
+      this.progressRow.hidden = true;
+    }
+    markBusy(this.element, false);
+  }
+
+  private fail(message: string): void {
+    this.stop(true);
+    this.progressText.textContent = message;
+  }
+
+  private say(fraction: number, text: string): void {
+    this.progress.value = fraction;
+    this.progressText.textContent = text;
+  }
+
+  /** A row's averages and verdict; `final` after a cancel, when a row short of the rays says how many it traced. */
+  private showCounts(row: Row, final: boolean): void {
+    const c = row.counts;
+    if (!c || c.rays === 0) {
+      if (final) row.cells.slice(row.built ? 4 : 0).forEach((cell) => { cell.textContent = '—'; });
+      if (final) row.cells[6].textContent = row.built ? t('no rays traced', 'лучи не трассированы') : t('not built (cancelled)', 'не построено (отменено)');
+      return;
+    }
+    row.cells[4].textContent = (c.visited / c.rays).toFixed(2);
+    row.cells[5].textContent = (c.tested / c.rays).toFixed(2);
+    const verdict = row.cells[6];
+    verdict.className = c.wrong ? 'bad' : 'good';
+    const agree = c.wrong ? t(`${c.wrong} differ!`, `расходятся: ${c.wrong}!`) : t('all agree', 'все совпали');
+    verdict.textContent = c.rays < this.v.rays ? `${agree} (${t(`${c.rays} of ${this.v.rays} rays`, `${c.rays} из ${this.v.rays} лучей`)})` : agree;
+  }
 }

@@ -5,6 +5,7 @@
  */
 import type { AABB } from '../../core/types';
 import { isLeaf, leftChild, leafPrimitives, splitAxis, splitPosition, type KdTree } from '../../core/kdtree';
+import { t } from '../base/i18n';
 import type { DiagramNode } from '../panels/tree-diagram';
 
 export interface KdViewNode {
@@ -47,7 +48,7 @@ export function decodeKdTree(tree: KdTree): KdViewNode[] {
 
 /** The tree for the diagram panel, labelled by path (root shown as "root"). */
 export function diagramNodes(nodes: KdViewNode[]): DiagramNode[] {
-  return nodes.map((n) => ({ id: n.index, parent: n.parent, label: n.path === '' ? 'root' : n.path, leaf: n.leaf }));
+  return nodes.map((n) => ({ id: n.index, parent: n.parent, label: n.path === '' ? t('root', 'корень') : n.path, leaf: n.leaf }));
 }
 
 /** Depth colours for split lines: the root's split is the boldest. */

@@ -31,7 +31,7 @@ class KdNodeWidget implements Widget {
     this.kd = new KdScene2({ boxes: ex.boxes! }, ex.options);
     const nodes = decodeKdTree(this.kd.tree);
     const select = el('select', { 'aria-label': t('node', 'узел'), 'data-testid': 'kd-node-select' },
-      ...nodes.map((n) => el('option', { value: n.index, selected: n.index === Math.min(node, nodes.length - 1) }, `#${n.index} ${n.path || 'root'}${n.leaf ? ' (leaf)' : ''}`)));
+      ...nodes.map((n) => el('option', { value: n.index, selected: n.index === Math.min(node, nodes.length - 1) }, `#${n.index} ${n.path || t('root', 'корень')}${n.leaf ? t(' (leaf)', ' (лист)') : ''}`)));
     select.addEventListener('change', () => this.show(Number(select.value)));
     this.element = el('div', { class: 'widget kd-node', 'data-widget': 'kd-node' },
       el('p', { class: 'widget-lead' }, t('The tree of the lecture\'s worked example, as it lies in memory. Pick a node:', 'Дерево из примера лекции, как оно лежит в памяти. Выберите узел:')),

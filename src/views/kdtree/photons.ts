@@ -16,6 +16,7 @@ import { t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
 import { StackPanel } from '../panels/stack-panel';
+import { kindsOfSteps } from '../kit/events';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { decodeKdTree, type KdViewNode } from './model';
@@ -97,6 +98,7 @@ class KdPhotonsWidget implements Widget {
     this.events = this.v.mode === 'knn'
       ? record<KdKnnEvent, unknown>((trace) => kNearest(this.tree, q, this.v.k, trace)).events
       : record<KdRadiusEvent, unknown>((trace) => radiusSearch(this.tree, q, this.v.r, trace)).events;
+    this.stepper.events(kindsOfSteps(this.events));
     this.cursor.reset(this.events.length, step);
     this.show();
   }

@@ -58,4 +58,13 @@ export const S = {
       `Попадание лежит в текущей ячейке, ничто в стеке не может быть ближе: стоп. t = ${at}, примитив ${primitive}.`),
     miss: () => t('The stack is empty: the ray hits nothing.', 'Стек пуст: луч ни во что не попал.'),
   },
+  /** The exercise (exercise=1): at an inner node, which of the three cases comes, and what is pushed. */
+  exercise: {
+    prompt: (node: string, near: string, far: string) => t(
+      `The ray is at inner node ${node} (tNear = ${near}, tFar = ${far}). Look where it meets the split plane: which case comes next, and what goes on the stack?`,
+      `Луч в узле ${node} (tNear = ${near}, tFar = ${far}). Посмотрите, где он пересекает плоскость разбиения: какой случай дальше и что кладётся в стек?`),
+    nearOnly: () => t('near child only, nothing pushed', 'только ближний потомок, в стек ничего'),
+    farOnly: () => t('far child only, nothing pushed', 'только дальний потомок, в стек ничего'),
+    pushFar: () => t('both: go to the near child, push the far one', 'оба: идём в ближний, дальний — в стек'),
+  },
 };

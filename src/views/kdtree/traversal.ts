@@ -14,8 +14,10 @@ import {
 import { record } from '../../core/trace';
 import type { AABB, Ray } from '../../core/types';
 import type { Canvas2D } from '../base/canvas2d';
+import { t } from '../base/i18n';
 import { el } from '../base/dom';
 import { RAY_LINK_PARAMS, rayAcross } from '../base/ray-link';
+import { EXERCISE_PARAMS, type ExerciseValues, type Question } from '../kit/exercise';
 import { SteppedWidget, eventAt, type Frame, type SteppedValues } from '../kit/stepped-widget';
 import { StackPanel } from '../panels/stack-panel';
 import { TreeDiagram, type NodeMark } from '../panels/tree-diagram';
@@ -40,12 +42,13 @@ export const kdTraversalWidget = defineWidget({
     count: { kind: 'int', default: 24, min: 1, max: 400 },
     seed: { kind: 'int', default: 3, min: 0, max: 2 ** 31 - 1 },
     ...RAY_LINK_PARAMS,
+    ...EXERCISE_PARAMS,
     step: { kind: 'int', default: 0, min: 0, max: 1 << 20 },
   },
   create: (values, ctx) => new KdTraversalWidget(values, ctx),
 });
 
-type Values = SteppedValues & { scene: string; mesh: string; strategy: string; count: number; seed: number };
+type Values = SteppedValues & ExerciseValues & { scene: string; mesh: string; strategy: string; count: number; seed: number };
 
 const WORLD = { minX: -0.1, minY: -0.05, maxX: 1.05, maxY: 1.05 };
 const fmt = (x: number) => (Number.isFinite(x) ? x.toFixed(3) : String(x));
@@ -102,7 +105,7 @@ class KdTraversalWidget extends SteppedWidget<Values, KdTraversalEvent[]> {
     const e = eventAt(this.recording, index);
     const prev = index >= 2 ? this.recording[index - 2] : null;
     const popped = e?.step === 'pop' && prev ? prev.stack[prev.stack.length - 1] ?? null : null;
-    this.stack.show((e?.stack ?? []).map((label) => ({ label: label === '' ? 'root' : label })), popped);
+    this.stack.show((e?.stack ?? []).map((label) => ({ label: label === '' ? t('root', 'корень') : label })), popped);
     const marks = new Map<number, NodeMark>();
     for (const past of this.recording.slice(0, index)) marks.set(past.node, 'visited');
     for (const n of e?.stackNodes ?? []) marks.set(n, 'stack');
@@ -113,11 +116,11 @@ class KdTraversalWidget extends SteppedWidget<Values, KdTraversalEvent[]> {
       steps: [e?.step ?? null],
       rows: [
         [S.row.step(), e?.step ?? S.row.start()],
-        [S.row.node(), e ? e.path || 'root' : '—'],
+        [S.row.node(), e ? e.path || t('root', 'корень') : '—'],
         ['tNear', e ? fmt(e.tNear) : '—'],
         ['tSplit', e && !Number.isNaN(e.tSplit) ? fmt(e.tSplit) : '—'],
         ['tFar', e ? fmt(e.tFar) : '—'],
-        [S.row.stack(), StackPanel.lectureNotation(e?.stack.map((s) => s || 'root') ?? [])],
+        [S.row.stack(), StackPanel.lectureNotation(e?.stack.map((s) => s || t('root', 'корень')) ?? [])],
         [S.row.bestHit(), e && e.hitPrimitive >= 0 ? `${fmt(e.hitT)} (#${e.hitPrimitive})` : '—'],
       ],
     };
@@ -126,7 +129,7 @@ class KdTraversalWidget extends SteppedWidget<Values, KdTraversalEvent[]> {
   private caption(e: KdTraversalEvent | null): string {
     const c = S.caption;
     if (!e) return c.start();
-    const node = e.path || 'root';
+    const node = e.path || t('root', 'корень');
     const n = this.nodes[e.node];
     const near = n && !n.leaf ? this.nearChild(n)?.path : undefined;
     const stack = StackPanel.lectureNotation(e.stack);
@@ -142,6 +145,18 @@ class KdTraversalWidget extends SteppedWidget<Values, KdTraversalEvent[]> {
       case 'hit': return c.hit(e.hitT.toFixed(3), e.hitPrimitive);
       case 'miss': return c.miss();
     }
+  }
+
+  /** The exercise: before each of the three cases, which one it is (the trace's next step says). */
+  protected override question(index: number): Question | null {
+    const next = this.recording[index];
+    if (!next || !['near-only', 'far-only', 'push-far'].includes(next.step)) return null;
+    const x = S.exercise;
+    return {
+      prompt: x.prompt(next.path || t('root', 'корень'), fmt(next.tNear), fmt(next.tFar)),
+      choices: [{ id: 'near-only', label: x.nearOnly() }, { id: 'far-only', label: x.farOnly() }, { id: 'push-far', label: x.pushFar() }],
+      answer: next.step,
+    };
   }
 
   /** The child on the ray's side of the split: 'A' (below) when the direction on the axis is positive, else 'B'. */

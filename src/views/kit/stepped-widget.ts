@@ -14,7 +14,14 @@
  *   build3d(group)       the structure's 3D objects (once a build); returns the box to frame
  *   draw3d(group)        the objects of the step at the cursor in 3D
  * and lays its parts out with mount(lead, controls, ...body). docs/widgets.md
- * walks through one.
+ * walks through one. Optional:
+ *   kinds()              the event kind of each event, for the stepper's jumps and
+ *                        marks (by default the core step names of kit/events.ts)
+ *   question(index)      with `exercise=1`, what to ask before the next event (kit/exercise.ts)
+ *   pick(x, y)           the choice a click at world (x, y) means while a question is open
+ *
+ * The ray is dragged, moved with the keyboard on the focused canvas (arrows move
+ * the origin, Shift+arrows turn it) and typed in the ray fields under the controls.
  *
  * Ready: the root's data-ready is false while a walk is recorded and until every
  * picture has drawn the new step (base/ready.ts), then true; tests wait for it.
@@ -25,7 +32,7 @@ import { Canvas2D, type WorldRect } from '../base/canvas2d';
 import { Cursor } from '../base/cursor';
 import { el, selectField } from '../base/dom';
 import { t } from '../base/i18n';
-import { rayDrag } from '../base/ray2d';
+import { rayDrag, rayKey } from '../base/ray2d';
 import { rayFromLink, type RayLinkValues } from '../base/ray-link';
 import { markBusy } from '../base/ready';
 import { ThreeView } from '../base/three-view';
@@ -33,6 +40,8 @@ import { CodePanel, type SourceFile } from '../panels/code-panel';
 import { StatePanel, type StateRow } from '../panels/state-panel';
 import { Stepper } from '../panels/stepper';
 import type { Widget, WidgetContext } from '../widget';
+import { kindOfStep, type EventKind } from './events';
+import { Exercise, type ExerciseValues, type Question } from './exercise';
 
 /** The parameters every traversal widget has: the ray of its link and the step. */
 export type SteppedValues = RayLinkValues & { step: number };
@@ -85,7 +94,10 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
   protected readonly structure3d = new THREE.Group();
   protected readonly step3d = new THREE.Group();
   protected ray: Ray = { origin: [0, 0, 0], direction: [1, 0, 0] };
+  /** With `exercise=1` and a widget that asks questions: the "predict the next step" panel under the stepper. */
+  protected readonly exercise: Exercise | null = null;
   private readonly canvases = new Set<Canvas2D>();
+  private readonly rayFields: HTMLInputElement[] = [];
 
   /** `recording` is the timeline before the first recording (an empty walk). */
   constructor(protected readonly v: V, protected readonly ctx: WidgetContext, private readonly options: SteppedOptions,
@@ -104,6 +116,14 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
       if (this.hover) this.view2d.hover = (x, y) => this.hover!(x, y);
     }
     this.stepper = new Stepper(this.cursor, { keyboard: ctx.keyboard });
+    const ex = v as Partial<ExerciseValues>;
+    if (ex.exercise && this.question) {
+      this.exercise = new Exercise(options.name, this.cursor, {
+        ask: (index) => this.question!(index),
+        // The next step's caption; frame() fills the side panels too, so put them back at the cursor's step.
+        explain: (index) => { const next = this.frame(index + 1).caption; this.frame(this.cursor.index); return next; },
+      }, ex.class === true);
+    }
   }
 
   // What a traversal widget declares.
@@ -114,6 +134,22 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
   protected hover?(x: number, y: number): string | null;
   protected build3d?(group: THREE.Group): AABB;
   protected draw3d?(group: THREE.Group): void;
+  protected question?(index: number): Question | null;
+  protected pick?(x: number, y: number): string | null;
+  /** The walk's result (what was hit and where, or that nothing was), said after the caption of the last step. */
+  protected outcome?(): string;
+
+  /** The point of the ray at parameter t, "(x, y)" in 2D or "(x, y, z)" in 3D, for the outcome sentence. */
+  protected pointAt(t: number): string {
+    const { origin: o, direction: d } = this.ray;
+    return `(${[0, 1, 2].slice(0, this.is3d ? 3 : 2).map((k) => (o[k] + d[k] * t).toFixed(3)).join(', ')})`;
+  }
+
+  /** The kind of each event of the recording (stepper jumps and slider marks): a trace of core events by their step names. */
+  protected kinds(): (EventKind | null)[] {
+    const r = this.recording as unknown;
+    return Array.isArray(r) ? r.map((e) => (typeof e?.step === 'string' ? kindOfStep(e.step) : null)) : [];
+  }
 
   /** The picture of the view the page asked for (the 3D view, or the 2D canvas). */
   protected get picture(): HTMLElement {
@@ -123,15 +159,19 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
   /** Fills the root (lead sentence, controls with the error line, the widget's parts), then builds, records and seeks the link's step. */
   protected mount(lead: string, controls: (HTMLElement | null)[], ...body: HTMLElement[]): void {
     this.lead.textContent = lead;
-    this.element.append(this.lead, el('div', { class: 'operand-row' }, ...controls, this.error), ...body);
+    this.element.append(this.lead, el('div', { class: 'operand-row' }, ...controls, this.rayControls(), this.error), ...body);
+    if (this.exercise) this.stepper.element.after(this.exercise.element);
     this.cursor.onChange(() => this.show());
     this.rebuild(false);
     this.cursor.seek(this.v.step);
+    if (this.exercise && this.v.step === 0) this.exercise.toFirstQuestion();
+    this.exercise?.show();
   }
 
   dispose(): void {
     this.cursor.dispose();
     this.stepper.dispose();
+    this.exercise?.dispose();
     for (const canvas of this.canvases) canvas.dispose();
     this.view3d?.dispose();
   }
@@ -166,6 +206,7 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
     } finally {
       markBusy(this.element, false);
     }
+    this.stepper.events(this.kinds());
     this.cursor.reset(this.recording.length, step);
     this.show();
   }
@@ -174,7 +215,8 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
   protected show(): void {
     const frame = this.frame(this.cursor.index);
     frame.steps?.forEach((step, i) => this.code[i].show(step));
-    this.stepper.caption(frame.caption);
+    const last = this.outcome && this.recording.length > 0 && this.cursor.index === this.cursor.length;
+    this.stepper.caption(last ? `${frame.caption} ${this.outcome!()}` : frame.caption);
     if (frame.rows) this.state.show(frame.rows);
     for (const canvas of this.canvases) canvas.requestDraw();
     if (this.view3d && this.draw3d) {
@@ -183,6 +225,10 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
       this.view3d.requestRender();
     }
     const [ox, oy, oz] = this.ray.origin, [dx, dy, dz] = this.ray.direction;
+    [ox, oy, oz, dx, dy, dz].forEach((x, i) => {
+      const field = this.rayFields[i];
+      if (field && document.activeElement !== field) field.value = String(Number(x.toFixed(4)));
+    });
     const values = this.v as unknown as Record<string, string | number | boolean>;
     this.ctx.onState?.({ ...values, ox, oy, oz, dx, dy, dz, step: this.cursor.index });
   }
@@ -205,9 +251,55 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
   protected canvas2d(picture: Picture2D, draw: (g: CanvasRenderingContext2D, view: Canvas2D) => void): Canvas2D {
     const view = new Canvas2D({ world: picture.world, yUp: true, label: picture.label, height: picture.height });
     view.draw = draw;
-    view.drag = rayDrag(view, () => this.ray, (ray) => this.aim(ray));
+    const drag = rayDrag(view, () => this.ray, (ray) => this.aim(ray));
+    // While a question is open, a click in the picture answers it (when the widget reads a choice from a point).
+    view.drag = {
+      start: (x, y) => {
+        const choice = this.exercise?.open && this.pick ? this.pick(x, y) : null;
+        if (choice !== null) { this.exercise!.answer(choice); return true; }
+        return drag.start(x, y);
+      },
+      move: (x, y) => drag.move(x, y),
+      end: () => drag.end(),
+    };
+    // The keyboard's drag: arrows on the focused canvas move the origin, Shift+arrows turn the ray.
+    const stride = (picture.world.maxX - picture.world.minX) / 50;
+    view.canvas.tabIndex = 0;
+    view.canvas.setAttribute('aria-keyshortcuts', 'ArrowLeft ArrowRight ArrowUp ArrowDown Shift+ArrowLeft Shift+ArrowRight');
+    view.canvas.title = t('Drag the ray, or focus the picture and use the arrows (move the origin) and Shift+arrows (turn the ray)',
+      'Тяните луч мышью или, выбрав рисунок, нажимайте стрелки (сдвиг начала) и Shift+стрелки (поворот луча)');
+    view.canvas.addEventListener('keydown', (event) => {
+      if (!rayKey(event, this.ray, stride, (ray) => this.aim(ray))) return;
+      event.preventDefault();
+      event.stopPropagation();
+    });
     this.canvases.add(view);
     return view;
+  }
+
+  /** The ray typed in: origin and direction fields (x, y in 2D; x, y, z in 3D), kept current as the ray moves. */
+  private rayControls(): HTMLElement {
+    const axes = this.is3d ? ['x', 'y', 'z'] : ['x', 'y'];
+    const names = ['ox', 'oy', 'oz', 'dx', 'dy', 'dz'];
+    const field = (i: number) => {
+      const input = el('input', { type: 'number', step: 'any', 'aria-label': names[i], 'data-testid': `ray-${names[i]}`, style: 'width: 5.5em' });
+      input.addEventListener('change', () => this.typedRay());
+      this.rayFields[i] = input;
+      return el('label', { class: 'operand' }, el('span', {}, names[i]), input);
+    };
+    const origin = axes.map((_, k) => field(k)), direction = axes.map((_, k) => field(3 + k));
+    return el('fieldset', { class: 'ray-fields' }, el('legend', {}, t('ray: origin, direction', 'луч: начало, направление')), ...origin, ...direction);
+  }
+
+  private typedRay(): void {
+    const read = (i: number) => (this.rayFields[i] ? Number(this.rayFields[i].value) : 0);
+    const o = [read(0), read(1), this.is3d ? read(2) : 0], d = [read(3), read(4), this.is3d ? read(5) : 0];
+    if (![...o, ...d].every(Number.isFinite) || d.every((x) => x === 0)) {
+      this.error.textContent = t('The ray needs six numbers (the direction not all zero).', 'Лучу нужны числа (направление — не все нули).');
+      return;
+    }
+    this.error.textContent = '';
+    this.aim({ origin: o as Ray['origin'], direction: d as Ray['direction'] });
   }
 
   /** Frees a canvas made by canvas2d() (a widget that lays itself out again). */

@@ -269,7 +269,10 @@ class MemoryWidget implements Widget {
       [t('cache', 'кэш'), `${r?.cached.size ?? 0} / ${this.v.lines} ${t('lines', 'строк')}`],
       [t('layout', 'раскладка'), `${this.layout.name}: ${this.layout.nodeBytes} ${t('bytes a node', 'байт на узел')}, ${this.layout.bytes} ${t('bytes', 'байт')}`],
     ]);
-    this.stepper.caption(this.caption(now));
+    // The last step says the walk's result in the lesson's measure: misses of all the lines read.
+    const last = r && this.cursor.index === this.cursor.length && this.cursor.length > 0;
+    this.stepper.caption(last ? `${this.caption(now)} ${t(`Done: ${r.misses} miss(es) in ${r.accesses} line read(s) with the ${this.layout.name} layout.`,
+      `Готово: промахов ${r.misses} на ${r.accesses} чтений строк в раскладке ${this.layout.name}.`)}` : this.caption(now));
     this.view2d?.requestDraw();
     this.update3d(visited, currentNode);
     const [ox, oy, oz] = this.ray.origin, [dx, dy, dz] = this.ray.direction;
@@ -386,7 +389,7 @@ class MemoryWidget implements Widget {
       if (n === current) { g.strokeStyle = '#ffffff'; g.lineWidth = 2; g.strokeRect(ax, by, bx - ax, ay - by); }
     }
     g.fillStyle = '#c9d1dc';
-    g.font = '11px ui-monospace, monospace';
+    g.font = '14px ui-monospace, monospace';
     for (const k of this.scene.keys ?? []) {
       const [sx, sy] = view.toScreen(x(k), 0.04);
       g.beginPath(); g.arc(sx, sy, 2.5, 0, Math.PI * 2); g.fill();

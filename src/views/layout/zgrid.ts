@@ -14,6 +14,7 @@ import {
 } from '../../core/layout';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
+import { choiceName } from '../base/choices';
 import { el, selectField } from '../base/dom';
 import { t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
@@ -209,7 +210,7 @@ class ZGridWidget implements Widget {
       return last ? `${last.misses} / ${last.total}` : '—';
     };
     this.table.replaceChildren(
-      el('tr', {}, el('th', {}, t('layout', 'раскладка')), ...variants.map((w) => el('th', {}, w))),
+      el('tr', {}, el('th', {}, t('layout', 'раскладка')), ...variants.map((w) => el('th', {}, choiceName(w)))),
       ...LAYOUTS.map((layout) => el('tr', { class: layout === this.v.layout ? 'current' : '', 'data-layout': layout },
         el('td', {}, el('code', {}, layout)),
         ...variants.map((w) => el('td', { class: w === (this.v.task === 'image' ? this.v.walk : this.v.order) ? 'current' : '' }, cell(layout, w))))));

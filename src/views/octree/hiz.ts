@@ -14,10 +14,12 @@ import { checkHierarchicalZ, type HiZCheck } from '../../core/octree/hizCheck';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
 import { ThreeView } from '../base/three-view';
+import { choiceName } from '../base/choices';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
+import { kindsOfSteps } from '../kit/events';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { fillRect, fmt, label } from '../base/draw2d';
@@ -135,11 +137,12 @@ class HiZWidget implements Widget {
     const wrong = this.check.wrong;
     this.summary.replaceChildren(
       t(`Whole run (${this.v.mode}): ${r.visibleNodes} nodes drawn, ${r.hizCulledSubtrees} subtrees culled by the tiles (${r.culledNodes} nodes in all culled subtrees, the view frustum's included), ${r.culledPrimitives} of ${octree().data.triangleCount} triangles never drawn. `,
-        `Весь прогон (${this.v.mode}): узлов нарисовано ${r.visibleNodes}, поддеревьев отсечено плитками ${r.hizCulledSubtrees} (узлов во всех отсечённых поддеревьях, включая отсечённые пирамидой видимости, ${r.culledNodes}), треугольников не нарисовано ${r.culledPrimitives} из ${octree().data.triangleCount}. `),
+        `Весь прогон (${choiceName(this.v.mode)}): узлов нарисовано ${r.visibleNodes}, поддеревьев отсечено плитками ${r.hizCulledSubtrees} (узлов во всех отсечённых поддеревьях, включая отсечённые пирамидой видимости, ${r.culledNodes}), треугольников не нарисовано ${r.culledPrimitives} из ${octree().data.triangleCount}. `),
       el('span', { class: wrong.length ? 'hiz-wrong' : '', 'data-testid': 'hiz-wrong', 'data-count': wrong.length },
         wrong.length
           ? t(`${wrong.length} node(s) culled wrongly: ${wrong.reduce((n, w) => n + w.triangles.length, 0)} visible triangle(s) are missing from the image.`, `ошибочно отсечено узлов: ${wrong.length}; из изображения пропали видимые треугольники: ${wrong.reduce((n, w) => n + w.triangles.length, 0)}.`)
           : t('No visible triangle was culled: every cull was right.', 'Ни один видимый треугольник не отсечён: все отсечения верны.')));
+    this.stepper.events(kindsOfSteps(this.check.events));
     this.cursor.reset(this.check.events.length, this.cursor.index);
     this.show();
   }
@@ -151,7 +154,9 @@ class HiZWidget implements Widget {
   private show(): void {
     const e = this.event();
     this.code.show(e?.step ?? null);
-    this.stepper.caption(this.caption(e));
+    // The last step says how the whole run ended, not only what its last triangle did.
+    const last = e !== null && this.cursor.index === this.cursor.length;
+    this.stepper.caption(last ? `${this.caption(e)} ${this.result()}` : this.caption(e));
     let visible = 0, culledHiz = 0, culledFrustum = 0, culledNodes = 0, drawn = 0, writes = 0, wrong = 0;
     for (const x of this.check?.events.slice(0, this.cursor.index) ?? []) {
       if (x.step === 'node-visible') visible++;
@@ -178,6 +183,13 @@ class HiZWidget implements Widget {
     this.view?.requestDraw();
     this.update3d();
     this.ctx.onState?.({ ...this.v, step: this.cursor.index });
+  }
+
+  /** The run's result, said at its last step: nodes drawn and culled, triangles never drawn, wrong culls. */
+  private result(): string {
+    const r = this.check!.result, wrong = this.check!.wrong.length;
+    return t(`Done: ${r.visibleNodes} nodes drawn, ${r.hizCulledSubtrees} subtrees culled by the tiles, ${r.culledPrimitives} of ${octree().data.triangleCount} triangles never drawn; ${wrong === 0 ? 'no cull was wrong' : `${wrong} node(s) culled wrongly`}.`,
+      `Готово: узлов нарисовано ${r.visibleNodes}, поддеревьев отсечено плитками ${r.hizCulledSubtrees}, не нарисовано треугольников ${r.culledPrimitives} из ${octree().data.triangleCount}; ${wrong === 0 ? 'ошибочных отсечений нет' : `ошибочно отсечено узлов: ${wrong}`}.`);
   }
 
   private caption(e: HiZEvent | null): string {

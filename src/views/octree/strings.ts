@@ -96,5 +96,17 @@ export const S = {
     exitNode: (node: number) => t(
       `The next sub-node is End: leave node #${node} and go back to its parent.`,
       `Следующий подузел — End: выходим из узла #${node} к родителю.`),
+    done: (what: string | null, at: string, point: string) => (what === null
+      ? t('Result: the ray has left the root and hits nothing.', 'Итог: луч вышел из корня и ни во что не попал.')
+      : t(`Result: the ray hits ${what} at t = ${at}, at the point ${point}.`, `Итог: луч попадает в ${what} при t = ${at}, в точке ${point}.`)),
+    segment: (id: number) => t(`wall ${id}`, `стену ${id}`),
+    triangle: (id: number) => t(`triangle #${id}`, `треугольник #${id}`),
+  },
+  /** The exercise (exercise=1): which entry of the exit table the walk takes. */
+  exercise: {
+    prompt: (row: number) => t(
+      `Sub-node ${row} is the next one the ray crosses. Where does it leave it (the smallest t1 names the exit plane), and so which entry of row ${row} of the exit table is the sub-node after it?`,
+      `Следующий подузел на пути луча — ${row}. Где луч из него выйдет (наименьшее t1 даёт плоскость выхода) и, значит, какая запись строки ${row} таблицы выхода — подузел после него?`),
+    subNode: (n: number) => t(`sub-node ${n}`, `подузел ${n}`),
   },
 };

@@ -22,6 +22,7 @@ import { el } from '../base/dom';
 import { fmt } from '../base/draw2d';
 import { gridMesh, type GridMeshName } from '../base/meshes';
 import { RAY_LINK_PARAMS } from '../base/ray-link';
+import { EXERCISE_PARAMS, type ExerciseValues, type Question } from '../kit/exercise';
 import { SteppedWidget, type Frame, type SteppedValues } from '../kit/stepped-widget';
 import { defineWidget, type WidgetContext } from '../widget';
 import { drawQuadtree2d } from './draw2d';
@@ -38,12 +39,13 @@ export const octreeTraversalWidget = defineWidget({
     depth: { kind: 'int', default: 3, min: 1, max: 6 },
     mesh: { kind: 'enum', default: 'teapot', values: ['teapot', 'torus'] },
     ...RAY_LINK_PARAMS,
+    ...EXERCISE_PARAMS,
     step: { kind: 'int', default: 0, min: 0, max: 1 << 20 },
   },
   create: (values, ctx) => new OctreeTraversalWidget(values, ctx),
 });
 
-type Values = SteppedValues & { depth: number; mesh: string };
+type Values = SteppedValues & ExerciseValues & { depth: number; mesh: string };
 
 const SEGMENTS = randomSegments2(14, 11, 0.28);
 const RAY_2D: Ray = { origin: [-0.12, 0.08, 0], direction: [1, 0.62, 0] };
@@ -179,6 +181,27 @@ class OctreeTraversalWidget extends SteppedWidget<Values, OctreeAnyEvent[]> {
       case 'exit-node': return c.exitNode(e.node);
     }
     return '';
+  }
+
+  /** The exercise: before each exit-table lookup, which entry of the current sub-node's row comes next. */
+  protected override question(index: number): Question | null {
+    const next = this.recording[index];
+    if (next?.step !== 'exit-table') return null;
+    const end = this.is3d ? END : QUAD_END;
+    const row = (this.is3d ? exitTable : quadExitTable)[next.row];
+    const values = [...new Set(row)].sort((a, b) => a - b);
+    if (values.length < 2) return null;   // the last sub-node: only End, nothing to predict
+    return {
+      prompt: S.exercise.prompt(next.row),
+      choices: values.map((v) => ({ id: String(v), label: v === end ? 'End' : S.exercise.subNode(v) })),
+      answer: String(next.next),
+    };
+  }
+
+  protected override outcome(): string {
+    const hit = octreeWalk(this.recording, this.recording.length).hit, c = S.caption;
+    if (!hit) return c.done(null, '', '');
+    return c.done(this.is3d ? c.triangle(hit.id) : c.segment(hit.id), fmt(hit.t), this.pointAt(hit.t));
   }
 
   protected override draw2d(g: CanvasRenderingContext2D, view: Canvas2D): void {

@@ -17,6 +17,7 @@ import { Canvas2D } from '../base/canvas2d';
 import { ThreeView } from '../base/three-view';
 import { el, binary } from '../base/dom';
 import { t } from '../base/i18n';
+import { EXERCISE_PARAMS, Exercise, type ExerciseValues, type Question } from '../kit/exercise';
 import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
 import { Stepper } from '../panels/stepper';
@@ -34,6 +35,7 @@ export const riddleWidget = defineWidget({
     a: { kind: 'int', default: 2, min: 0, max: 0xffff },
     b: { kind: 'int', default: 3, min: 0, max: 0xffff },
     c: { kind: 'int', default: 1, min: 0, max: 1023 },
+    ...EXERCISE_PARAMS,
     step: { kind: 'int', default: 0, min: 0, max: 100000 },
   },
   create(values, ctx) {
@@ -62,7 +64,10 @@ class RiddleWidget implements Widget {
   private c: number;
   private bits = 3;
 
-  constructor(values: { a: number; b: number; c: number; step: number }, private readonly ctx: WidgetContext) {
+  /** With exercise=1: before each bit is placed, where it goes and whether it is 0 or 1. */
+  private readonly exercise: Exercise | null = null;
+
+  constructor(values: { a: number; b: number; c: number; step: number } & ExerciseValues, private readonly ctx: WidgetContext) {
     this.a = values.a;
     this.b = values.b;
     this.c = values.c;
@@ -95,13 +100,40 @@ class RiddleWidget implements Widget {
       this.stepper.element,
       el('div', { class: 'panels' }, this.code.element, this.state.element));
     if (ctx.keyboard === 'focus') this.element.tabIndex = 0;
+    if (values.exercise) {
+      this.exercise = new Exercise('zorder-riddle', this.cursor, {
+        ask: (index) => this.question(index), explain: (index) => this.caption(this.events[index] ?? null),
+      }, values.class);
+      this.stepper.element.after(this.exercise.element);
+    }
     this.cursor.onChange(() => this.show());
     this.rerecord(values.step);
+    if (this.exercise && values.step === 0) this.exercise.toFirstQuestion();
+    this.exercise?.show();
+  }
+
+  /** The exercise's question before event `index`: a bit about to be placed, its place and its value. */
+  private question(index: number): Question | null {
+    const e = this.events[index];
+    if (!e || !(e.step === 'take-x-bit' || e.step === 'take-y-bit' || e.step === 'take-bit-3d')) return null;
+    const three = e.step === 'take-bit-3d';
+    const axis = three ? e.axis : e.step === 'take-x-bit' ? 0 : 1;
+    const operand = [this.b, this.a, this.c][axis];
+    const places = three ? [3 * e.bit, 3 * e.bit + 1, 3 * e.bit + 2] : [2 * e.bit, 2 * e.bit + 1];
+    const choices = places.flatMap((p) => [0, 1].map((v) => ({
+      id: `${v}@${p}`, label: t(`${v} at position ${p}`, `${v} на место ${p}`),
+    })));
+    return {
+      prompt: t(`Next, bit ${e.bit} of ${'xyz'[axis]} = ${operand} goes into the code. Which value is it, and at which position?`,
+        `Дальше в код идёт бит ${e.bit} числа ${'xyz'[axis]} = ${operand}. Каково его значение и на какое место он встаёт?`),
+      choices, answer: `${e.value}@${e.position}`,
+    };
   }
 
   dispose(): void {
     this.cursor.dispose();
     this.stepper.dispose();
+    this.exercise?.dispose();
     this.picture2d?.dispose();
     this.picture3d?.dispose();
   }
