@@ -28,6 +28,10 @@ afterAll(async () => {
 
 /** Goes to `hash` in the same page and waits until the new page (not the old one) is mounted and drawn. */
 async function go(hash: string): Promise<void> {
+  // The page before must have mounted (not still loading its chunk, as after a reload), or the
+  // mark would go on the "Loading…" line and that page, mounting late, would pass for the new one.
+  await ready(page);
+  if (await page.evaluate((h) => window.location.hash === h, hash)) return;
   await page.evaluate(() => document.querySelector<HTMLElement>('#app > *')?.setAttribute('data-old', ''));
   await page.evaluate((h) => { window.location.hash = h; }, hash);
   await page.waitForFunction(() => document.querySelector('#app > :not([data-old]):not(.page-loading)') !== null);

@@ -196,6 +196,14 @@ describe('the trade-offs lab', () => {
   it('the "20 fps" widget traces with one worker, then with all, in shared memory, and says what it timed', async () => {
     const { page, errors } = await openLab('#/bvh?part=fps&width=64&height=48&triangles=2000&frames=1', '[data-testid="bvh-fps-run"]');
     expect(await page.getByTestId('bvh-fps-memory').getAttribute('data-shared')).toBe('true');
+    // The page has finished loading (its code panels colour their lines once, after the first paint).
+    await page.waitForFunction(() => [...document.querySelectorAll('.code-panel')].every((p) => p.getAttribute('data-highlighted') === 'true'));
+    // ...and its main thread has been quiet for half a second: what is checked is the run, not the load.
+    await page.waitForFunction(() => {
+      const tasks = (window as unknown as { __longTasks: { start: number; duration: number }[] }).__longTasks;
+      const last = tasks.length ? tasks[tasks.length - 1].start + tasks[tasks.length - 1].duration : 0;
+      return performance.now() - last > 500;
+    }, undefined, { polling: 100 });
     const started = await pageNow(page);
     await page.getByTestId('bvh-fps-run').click();
     await page.waitForSelector('.bvh-fps[data-done="true"]', { timeout: 60_000 });

@@ -65,11 +65,13 @@ export class CodePanel {
       setTimeout(() => {
         const lines = highlightLines(source);
         this.lineElements.forEach((line, i) => { line.innerHTML = lines[i] || ' '; });
+        this.element.dataset.highlighted = 'true';
       }, 0);
     }
     this.element = el('section', { class: 'code-panel', 'aria-label': t(`Source: ${fileName}`, `Исходный код: ${fileName}`) },
       el('header', { class: 'panel-title' }, el('code', {}, fileName)),
       this.body);
+    if (ready) this.element.dataset.highlighted = 'true';
   }
 
   /** Lights the line of step `step` (or none) and scrolls it into the middle of the panel. */
