@@ -45,8 +45,9 @@ export class ConfigEditor {
     const fields = optionSpecs(name).map(([option, spec]) => {
       let input: HTMLInputElement | HTMLSelectElement;
       const testId = `lab-option-${option}`;
-      if (spec.type === 'enum' || spec.type === 'boolean') {
-        const values = spec.type === 'enum' ? spec.values.map(String) : ['false', 'true'];
+      // A choice among a few values (an enum, a flag, or an integer such as the BVH's width: 2 or 4) is a list, not a box.
+      if (spec.type === 'enum' || spec.type === 'boolean' || (spec.type === 'integer' && spec.values)) {
+        const values = spec.type === 'enum' ? spec.values.map(String) : spec.type === 'integer' ? spec.values!.map(String) : ['false', 'true'];
         input = el('select', { 'aria-label': option, 'data-testid': testId },
           ...values.map((v) => el('option', { value: v, selected: v === String(spec.default) }, v === String(spec.default) ? `${v} ${t('(default)', '(по умолчанию)')}` : v)));
       } else {
@@ -59,7 +60,7 @@ export class ConfigEditor {
         });
       }
       this.inputs.push({ name: option, spec, input });
-      const range = spec.type === 'integer' || spec.type === 'number' ? ` [${spec.min} .. ${spec.max === Infinity ? '∞' : spec.max}]` : '';
+      const range = spec.type === 'integer' && spec.values ? ` [${spec.values.join(' | ')}]` : spec.type === 'integer' || spec.type === 'number' ? ` [${spec.min} .. ${spec.max === Infinity ? '∞' : spec.max}]` : '';
       // The schema says what each option means in both languages (one table for code, docs and UI); the field names are the API's own.
       return el('label', { class: 'operand lab-field', title: optionDoc(spec) + range, 'data-option': option }, el('span', {}, el('code', {}, option)), input);
     });
