@@ -67,7 +67,7 @@ async function stepCost(page: Page, steps: number): Promise<number | null> {
   }
   const after = await page.evaluate(() => document.querySelector('[data-testid="step-position"]')?.textContent ?? '');
   // A part whose keys do not step (a table, a measurement) has no step cost.
-  return before === after && before !== '' ? null : median(costs);
+  return before === '' || before === after ? null : median(costs);
 }
 
 async function partsOf(browser: Browser, base: string, id: string): Promise<{ hash: string; has3d: boolean }[]> {
