@@ -7,7 +7,7 @@ import { octreeSuite } from './octree';
 import { bihSuite } from './bih';
 import { bspSuite } from './bsp';
 import { kdtreeSuite } from './kdtree';
-import { framesSuite, labSuite } from './lab';
+import { framesSuite, labAllSuite, labSuite } from './lab';
 import { layoutsSuite } from './layouts';
 import { rangeSuite } from './range';
 import { uiSuite } from './ui';
@@ -22,6 +22,7 @@ export const suites: BenchSuite[] = [
   kdtreeSuite,
   labSuite,
   framesSuite,
+  labAllSuite,
   layoutsSuite,
   rangeSuite,
   uiSuite,

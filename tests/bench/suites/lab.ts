@@ -136,3 +136,38 @@ export const labSuite: BenchSuite = {
     return tables;
   },
 };
+
+/**
+ * `npm run bench -- lab-all`: how long the lab's "all structures" preset takes,
+ * scene by scene, as a teacher waits for it: preparing the scene (camera, ray
+ * sets, the exact reference) and then measuring every structure at its
+ * defaults, one after another as the lab's worker does, at the lab's default
+ * 128x96 picture. The issue's target: the table within a minute.
+ */
+export const labAllSuite: BenchSuite = {
+  name: 'lab-all',
+  description: 'the lab\'s "all structures" preset, timed as a teacher waits for it: scene preparation and every structure measured',
+  run(ctx) {
+    const all = labPresets()[0];
+    const sceneIds = ctx.quick ? ['bunny'] : ['bunny', 'teapot', 'torus-10k', 'torus-100k'];
+    const rows: (string | number)[][] = [];
+    for (const id of sceneIds) {
+      const entry = labScene(id)!;
+      ctx.log(`${id}: all structures`);
+      const t0 = performance.now();
+      const scene = prepareScene(id, entry.make(), { width: 128, height: 96, view: entry.view?.() });
+      const t1 = performance.now();
+      for (const c of all.configs) {
+        measureConfig(scene, { id: configKey(c), label: configLabel(c), structure: c.structure, options: c.options }, labBuild(c.structure));
+      }
+      const t2 = performance.now();
+      rows.push([entry.title.en, scene.triangles, (t1 - t0) / 1000, (t2 - t1) / 1000, (t2 - t0) / 1000, t2 - t0 <= 60_000 ? 'yes' : 'no']);
+    }
+    return [{
+      title: `The "${all.title.en}" preset (${all.configs.length} configurations), 128x96, one thread`,
+      columns: ['scene', 'triangles', 'prepare s', 'measure s', 'total s', 'within a minute'],
+      rows,
+      notes: ['The same functions the lab\'s worker runs (prepareScene, measureConfig), in one thread as the worker measures; the pictures come after the table.'],
+    }];
+  },
+};
