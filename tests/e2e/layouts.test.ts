@@ -4,7 +4,7 @@ import { KdScene2, emptyKdHit, type KdLeafTest } from '../../src/core/kdtree';
 import { CacheSimulator, KdLayoutScratch, buildLayout, traverseKdLayout } from '../../src/core/layout';
 import { prepareRay, slabEntry } from '../../src/core/geometry/ray';
 import { randomBoxes2 } from '../../src/core/scenes/scenes2d';
-import { canvasSignature, closeBrowser, litPixels, open } from './helpers';
+import { canvasSignature, closeBrowser, litPixels, open, ready } from './helpers';
 
 afterAll(closeBrowser);
 
@@ -39,7 +39,7 @@ describe('the layouts page', () => {
     it(`${hash} loads without console errors`, async () => {
       const { page, errors } = await open(hash);
       await page.waitForSelector('[data-widget]');
-      await page.waitForTimeout(300);
+      await ready(page);
       expect(errors).toEqual([]);
       await page.close();
     });
@@ -72,7 +72,7 @@ describe('the layouts page', () => {
     const { page, errors } = await open('#/layouts?ox=0.02&oy=0.1&oz=0&dx=1&dy=0.7&dz=0&lines=2');
     const before = await page.locator('.line-tree').innerHTML();
     await page.getByTestId('memory-layout').selectOption('pointer');
-    await page.waitForTimeout(150);
+    await ready(page);
     expect(await page.locator('.line-tree').innerHTML()).not.toBe(before);
     expect(page.url()).toMatch(/layout=pointer/);
     await page.keyboard.press('End');
@@ -100,7 +100,7 @@ describe('the layouts page', () => {
 
   it('the 3D view draws the mesh and the visited boxes', async () => {
     const { page, errors } = await open('#/layouts?view=3d&step=6');
-    await page.waitForTimeout(800);
+    await ready(page);
     expect(await litPixels(page, 'canvas.view3d')).toBeGreaterThan(2000);
     expect(await page.locator('.mem-line').count()).toBeGreaterThan(0);
     expect(errors).toEqual([]);
@@ -117,7 +117,7 @@ describe('the layouts page', () => {
     await expect(cell('row-major', 1)).resolves.toBe('16 / 256');
     const before = await canvasSignature(page, 'canvas.view2d');
     await page.keyboard.press('End');
-    await page.waitForTimeout(100);
+    await ready(page);
     expect((await state(page))['misses / reads so far']).toBe('256 / 256');
     expect(await canvasSignature(page, 'canvas.view2d')).not.toBe(before);
     await page.getByTestId('zorder-layout').selectOption('z-order');
@@ -154,7 +154,9 @@ describe('the layouts page', () => {
       const { page, errors } = await open(`#/lessons/${lang}/09-layouts/1`);
       const widgets = new Set<string>();
       for (let slide = 1; slide <= 14; slide++) {
-        await page.waitForTimeout(150);
+        // The slide the last PageDown turned to, mounted and drawn.
+        await page.waitForFunction((n) => document.querySelector('[data-testid="slide-number"]')?.textContent?.startsWith(`${n} /`), slide);
+        await ready(page);
         for (const w of await page.locator('[data-widget]').evaluateAll((els) => els.map((e) => e.getAttribute('data-widget')!))) widgets.add(w);
         await page.keyboard.press('PageDown');
       }
