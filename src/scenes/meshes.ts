@@ -43,7 +43,7 @@ export function torusKnot(triangles = 10_000): TriangleMesh {
   return fromBufferGeometry(new TorusKnotGeometry(1, 0.3, tubular, radial));
 }
 
-/** The Utah teapot; `segments` per patch edge sets the resolution (6 gives about 6k triangles). */
+/** The Utah teapot; `segments` per patch edge sets the resolution (6 gives 2,256 triangles, 10 gives 6,320). */
 export function teapot(segments = 6, size = 1): TriangleMesh {
   requireInteger('segments', segments, 1, 64);
   return fromBufferGeometry(new TeapotGeometry(size, segments));

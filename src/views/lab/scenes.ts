@@ -23,7 +23,7 @@ export const LAB_SCENES: LabSceneEntry[] = [
   { id: 'torus-10k', group: 'bundled', title: { en: 'Torus knot, 10k triangles', ru: 'Торический узел, 10 тыс. треугольников' }, make: () => torusKnot(10_000) },
   { id: 'torus-100k', group: 'bundled', title: { en: 'Torus knot, 100k triangles', ru: 'Торический узел, 100 тыс. треугольников' }, make: () => torusKnot(100_000) },
   { id: 'bunny', group: 'bundled', title: { en: 'Stanford bunny (3.7k)', ru: 'Стэнфордский кролик (3,7 тыс.)' }, make: stanfordBunny },
-  { id: 'teapot', group: 'bundled', title: { en: 'Utah teapot (6k)', ru: 'Чайник Юта (6 тыс.)' }, make: () => teapot() },
+  { id: 'teapot', group: 'bundled', title: { en: 'Utah teapot (2.3k)', ru: 'Чайник Юта (2,3 тыс.)' }, make: () => teapot() },
   { id: 'stadium', group: 'bundled', title: { en: 'Teapot in a stadium', ru: 'Чайник на стадионе' }, make: () => teapotInStadium().mesh, view: () => teapotInStadium().teapotBounds },
   { id: 'soup', group: 'bundled', title: { en: 'Triangle soup, 10k random triangles', ru: 'Треугольный суп, 10 тыс. случайных' }, make: () => randomSoup(10_000, 1) },
   { id: 'sphere', group: 'bundled', title: { en: 'Closed sphere (5k, every edge shared)', ru: 'Замкнутая сфера (5 тыс., все рёбра общие)' }, make: () => closedSphere(4) },
