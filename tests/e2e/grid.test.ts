@@ -134,7 +134,8 @@ describe('the regular-grid page', () => {
     const { page, errors } = await open('#/grid?part=stadium');
     await page.waitForFunction(() => document.querySelectorAll('[data-testid="stadium-row"]').length === 3, undefined, { timeout: 30000 });
     // Counters, not milliseconds: triangle tests a ray, counted by each structure.
-    const tests = async (name: string) => Number(await page.locator(`[data-structure="${name}"] [data-testid="stadium-tests"]`).innerText());
+    // Each cell keeps its number in data-value (the text is in the interface's number format).
+    const tests = async (name: string) => Number(await page.locator(`[data-structure="${name}"] [data-testid="stadium-tests"]`).getAttribute('data-value'));
     const hits = async (name: string) => page.locator(`[data-structure="${name}"] [data-testid="stadium-hits"]`).innerText();
     const [grid, octree, kd] = [await tests('grid'), await tests('octree'), await tests('kdtree')];
     expect(grid).toBeGreaterThan(20 * octree);

@@ -44,3 +44,23 @@ export function onLangChange(fn: (lang: Lang) => void): () => void {
 export function t(en: string, ru: string): string {
   return current === 'ru' ? ru : en;
 }
+
+const formats = new Map<string, Intl.NumberFormat>();
+
+/**
+ * A measured number as a reader of the interface language writes it: in
+ * Russian the decimal comma and a thin space between thousands (0,25; 12 345),
+ * in English the point and commas (0.25; 12,345). `digits` fixes the number of
+ * decimals, as toFixed does. Values that stand for code (t, coordinates in the
+ * state panels) keep toFixed: they match what the code prints.
+ */
+export function formatNumber(x: number, digits = 0): string {
+  if (!Number.isFinite(x)) return Number.isNaN(x) ? '—' : x > 0 ? '∞' : '−∞';
+  const key = `${current}:${digits}`;
+  let format = formats.get(key);
+  if (!format) {
+    format = new Intl.NumberFormat(current === 'ru' ? 'ru-RU' : 'en-US', { minimumFractionDigits: digits, maximumFractionDigits: digits });
+    formats.set(key, format);
+  }
+  return format.format(x);
+}

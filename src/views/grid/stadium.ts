@@ -5,17 +5,13 @@
  * of cells; the octree and the kd-tree subdivide only where the triangles are.
  * Each structure comes from the core's accelerators registry; the numbers are
  * real measurements (build time, stats().bytes, ms per 1000 rays at the teapot),
- * timed by src/core/measure as the bench's grid suite is.
+ * timed by src/core/measure as the bench's grid suite is, in a Web Worker
+ * (stadium-measure.ts).
  */
-import { accelerators } from '../../core/accelerators';
-import { primaryRays, type RaySet } from '../../core/scenes/rays';
-import { firstHitRate } from '../../core/measure/workloads';
-import { timeOnce } from '../../core/measure/stats';
-import type { RayAccelerator, StructureStats } from '../../core/types';
-import { teapotInStadium, type StadiumScene } from '../../scenes/stadium';
 import { el } from '../base/dom';
-import { t } from '../base/i18n';
+import { formatNumber, t } from '../base/i18n';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
+import { measureStadium, type StadiumMessage, type StadiumRow, type StadiumSceneInfo } from './stadium-measure';
 
 export const gridStadiumWidget = defineWidget({
   name: 'grid-stadium',
@@ -27,18 +23,15 @@ export const gridStadiumWidget = defineWidget({
   },
 });
 
-const STRUCTURES = ['grid', 'octree', 'kdtree'] as const;
-type Name = typeof STRUCTURES[number];
-
-interface Measured { name: Name; buildMs: number; stats: StructureStats; msPer1000: number; hits: number; rays: number; testsPerRay: number }
-
 class GridStadiumWidget implements Widget {
   readonly element: HTMLElement;
-  private readonly status = el('p', { class: 'muted', 'data-testid': 'stadium-status' });
+  private readonly status = el('p', { class: 'muted', role: 'status', 'data-testid': 'stadium-status' });
   private readonly table = el('div', { 'data-testid': 'stadium-table' });
   private readonly charts = el('div', { class: 'grid-charts' });
-  private timer: ReturnType<typeof setTimeout> | null = null;
-  private disposed = false;
+  /** Ends the measurement under way: terminates its worker, or stops the fallback loop. */
+  private stop: (() => void) | null = null;
+  /** Which start() is current: a message of an earlier run (already on its way) is dropped. */
+  private run = 0;
 
   constructor(ctx: WidgetContext) {
     const rerun = el('button', { type: 'button', class: 'button', 'data-testid': 'stadium-rerun' }, t('Measure again', 'Измерить снова'));
@@ -55,76 +48,89 @@ class GridStadiumWidget implements Widget {
   }
 
   dispose(): void {
-    this.disposed = true;
-    if (this.timer) clearTimeout(this.timer);
+    this.stop?.();
   }
 
+  /**
+   * Measures in a Web Worker, so the page answers clicks and keys while three
+   * structures are built and timed (seconds in all), and the clock is not
+   * shared with the page's drawing. Without workers the same code runs here,
+   * one structure a task. The widget stays ready meanwhile (it has no picture to
+   * wait for): the rows arrive one by one, and the status line says how far it is.
+   */
   private start(): void {
-    if (this.timer) clearTimeout(this.timer);
+    this.stop?.();
     this.status.textContent = t('measuring…', 'измеряю…');
     this.table.replaceChildren();
     this.charts.replaceChildren();
-    const results: Measured[] = [];
-    let scene: StadiumScene | null = null;
-    let rays: RaySet | null = null;
-    // One structure a tick, so the page stays responsive and shows progress.
-    const next = (i: number) => {
-      if (this.disposed) return;
-      scene ??= teapotInStadium({ roomScale: 100, teapotSegments: 6 });
-      rays ??= primaryRays(scene.teapotBounds, 48, 48);
-      if (i === STRUCTURES.length) {
-        this.status.textContent = t(`Done: ${scene.mesh.indices.length / 3} triangles (${scene.teapotTriangles} teapot, ${scene.roomTriangles} room).`, `Готово: треугольников ${scene.mesh.indices.length / 3} (чайник ${scene.teapotTriangles}, комната ${scene.roomTriangles}).`);
-        this.render(results);
-        return;
+    const rows: StadiumRow[] = [];
+    let info: StadiumSceneInfo | null = null;
+    const run = ++this.run;
+    const receive = (m: StadiumMessage) => {
+      if (run !== this.run) return;
+      if (m.type === 'scene') {
+        info = m.info;
+      } else if (m.type === 'row') {
+        rows.push(m.row);
+        this.status.textContent = t(`measured ${rows.map((r) => structureName(r.name)).join(', ')}…`, `измерено: ${rows.map((r) => structureName(r.name)).join(', ')}…`);
+        this.render(rows);
+      } else if (m.type === 'done') {
+        if (info) this.status.textContent = t(`Done: ${info.triangles} triangles (${info.teapotTriangles} teapot, ${info.roomTriangles} room).`, `Готово: треугольников ${info.triangles} (чайник ${info.teapotTriangles}, комната ${info.roomTriangles}).`);
+        this.stop?.(); // the worker has nothing more to do
+        this.stop = null;
+      } else {
+        this.status.textContent = t(`The measurement failed: ${m.message}`, `Измерение не удалось: ${m.message}`);
+        this.stop?.(); // the worker has nothing more to do
+        this.stop = null;
       }
-      results.push(measure(STRUCTURES[i], scene, rays));
-      this.status.textContent = t(`measured ${results.map((r) => r.name).join(', ')}…`, `измерено: ${results.map((r) => r.name).join(', ')}…`);
-      this.render(results);
-      this.timer = setTimeout(() => next(i + 1), 20);
     };
-    this.timer = setTimeout(() => next(0), 20);
+    if (typeof Worker !== 'undefined') {
+      const worker = new Worker(new URL('./stadium-worker.ts', import.meta.url), { type: 'module' });
+      worker.onmessage = (event: MessageEvent<StadiumMessage>) => receive(event.data);
+      worker.onerror = (event) => {
+        event.preventDefault();
+        receive({ type: 'error', message: event.message || t('the worker did not start', 'рабочий поток не запустился') });
+      };
+      worker.postMessage({ start: true });
+      this.stop = () => worker.terminate();
+    } else {
+      let stopped = false;
+      this.stop = () => { stopped = true; };
+      measureStadium((m) => { if (!stopped) receive(m); }, () => stopped, () => new Promise((resolve) => setTimeout(resolve, 20)))
+        .catch((error: unknown) => receive({ type: 'error', message: (error as Error).message }));
+    }
   }
 
-  private render(results: Measured[]): void {
+  private render(results: StadiumRow[]): void {
     const head = [t('structure', 'структура'), t('build, ms', 'построение, мс'), t('memory, KiB', 'память, КиБ'), t('cells / nodes', 'ячеек / узлов'), t('ms per 1000 rays', 'мс на 1000 лучей'), t('triangle tests a ray', 'тестов треугольников на луч'), t('hits', 'попаданий'), t('detail', 'подробности')];
-    const detail = (r: Measured) => r.name === 'grid'
+    const detail = (r: StadiumRow) => r.name === 'grid'
       ? t(`${r.stats.nx} × ${r.stats.ny} × ${r.stats.nz} cells; up to ${r.stats.maxTrianglesPerCell} triangles in one cell`, `${r.stats.nx} × ${r.stats.ny} × ${r.stats.nz} ячеек; до ${r.stats.maxTrianglesPerCell} треугольников в ячейке`)
       : t(`depth ${r.stats.maxDepth}, ${r.stats.leaves} leaves`, `глубина ${r.stats.maxDepth}, листьев ${r.stats.leaves}`);
+    // Each measured cell keeps its number in data-value, so a test reads the number and not its locale's form.
+    const measured = (x: number, digits: number, testid?: string) => el('td', { 'data-value': String(x), ...(testid ? { 'data-testid': testid } : {}) }, formatNumber(x, digits));
     this.table.replaceChildren(el('table', { class: 'data-table' },
       el('thead', {}, el('tr', {}, ...head.map((h) => el('th', { scope: 'col' }, h)))),
       el('tbody', {}, ...results.map((r) => el('tr', { 'data-testid': 'stadium-row', 'data-structure': r.name },
         el('th', { scope: 'row' }, structureName(r.name)),
-        el('td', {}, r.buildMs.toFixed(1)),
-        el('td', {}, (r.stats.bytes / 1024).toFixed(1)),
-        el('td', {}, String(r.stats.nodes)),
-        el('td', { 'data-testid': 'stadium-rate' }, r.msPer1000.toFixed(2)),
-        el('td', { 'data-testid': 'stadium-tests' }, r.testsPerRay.toFixed(1)),
+        measured(r.buildMs, 1),
+        measured(r.stats.bytes / 1024, 1),
+        measured(r.stats.nodes, 0),
+        measured(r.msPer1000, 2, 'stadium-rate'),
+        measured(r.testsPerRay, 1, 'stadium-tests'),
         el('td', { 'data-testid': 'stadium-hits' }, `${r.hits} / ${r.rays}`),
         el('td', { style: 'text-align: left; font-family: inherit' }, detail(r)))))));
-    const chart = (title: string, value: (r: Measured) => number, unit: string) => {
+    const chart = (title: string, value: (r: StadiumRow) => number, unit: string) => {
       const max = Math.max(...results.map(value), 1e-9);
       return el('div', { class: 'grid-chart' }, el('h3', {}, title), el('div', { class: 'grid-bars' }, ...results.map((r) => el('div', { class: 'grid-bar-row' },
-        el('span', {}, r.name),
+        el('span', {}, structureName(r.name)),
         el('div', {}, el('div', { class: `grid-bar ${r.name}`, style: `width: ${(100 * value(r)) / max}%` })),
-        el('span', { class: 'grid-bar-value' }, `${value(r).toFixed(value(r) < 10 ? 2 : 0)} ${unit}`)))));
+        el('span', { class: 'grid-bar-value' }, `${formatNumber(value(r), value(r) < 10 ? 2 : 0)} ${unit}`)))));
     };
     this.charts.replaceChildren(
       chart(t('ms per 1000 rays (shorter is faster)', 'мс на 1000 лучей (короче — быстрее)'), (r) => r.msPer1000, t('ms', 'мс')),
       chart(t('memory', 'память'), (r) => r.stats.bytes / 1024, t('KiB', 'КиБ')),
       chart(t('build time', 'время построения'), (r) => r.buildMs, t('ms', 'мс')));
   }
-}
-
-/**
- * One structure, measured as the bench's grid suite measures it (core/measure's
- * firstHitRate): the build timed once, then a warm-up pass and timed passes for
- * at least 120 ms, the median pass; triangle tests a ray from the counters of one
- * more pass (a count, not a clock).
- */
-function measure(name: Name, scene: StadiumScene, rays: RaySet): Measured {
-  const { value: acc, ms: buildMs } = timeOnce((): RayAccelerator => accelerators[name](scene.mesh));
-  const rate = firstHitRate(acc, rays, { minMs: 120 });
-  return { name, buildMs, stats: acc.stats(), msPer1000: (rate.passMs.median / rays.count) * 1000, hits: rate.hits, rays: rays.count, testsPerRay: rate.trianglesPerRay };
 }
 
 /** A structure's name in the table, in the interface's language. */
