@@ -26,7 +26,7 @@ export class LabWorker {
       if (!waiting) return;
       if (m.type === 'progress') { waiting.progress?.(m.fraction, m.phase); return; }
       this.pending.delete(m.job);
-      if (m.type === 'error') waiting.reject(new Error(m.message));
+      if (m.type === 'error') waiting.reject(Object.assign(new Error(m.message), { ru: m.messageRu }));
       else waiting.resolve(m);
     };
     worker.onerror = (event) => {

@@ -28,7 +28,7 @@ import type { SceneInfo, SceneSource } from './protocol';
 import { ParetoPlot, type PlotPoint } from './plots';
 import { Pictures } from './pictures';
 import { ConfigEditor } from './config-editor';
-import { DEFAULT_LOAD_LIMITS } from './loaders';
+import { DEFAULT_LOAD_LIMITS, type Words } from './loaders';
 
 export const LAB_SIZES = [48, 64, 96, 128, 192, 256] as const;
 export const DEFAULT_SCENE = 'torus-10k';
@@ -54,7 +54,7 @@ export interface LabLinkState {
 
 /** The user's mesh and the last results, kept for the session: switching the language re-mounts the page, nothing is lost. */
 const session: {
-  userMesh: { name: string; mesh: TriangleMesh; triangles: number; notes: string[] } | null;
+  userMesh: { name: string; mesh: TriangleMesh; triangles: number; notes: Words[] } | null;
   results: Map<string, { info: SceneInfo; rows: LabRow[] }>;
 } = { userMesh: null, results: new Map() };
 
@@ -368,12 +368,14 @@ export class LabView {
       this.sceneSelect.value = 'file';
       this.loadNotes.textContent = [
         t(`Loaded ${m.name}: ${num(m.triangles)} triangles on ${num(m.vertices)} vertices (${m.format.toUpperCase()}).`, `Загружен ${m.name}: ${num(m.triangles)} треугольников на ${num(m.vertices)} вершинах (${m.format.toUpperCase()}).`),
-        ...m.notes].join(' ');
+        ...m.notes.map((note) => t(note.en, note.ru))].join(' ');
       this.setScene('file');
     } catch (error) {
       if ((error as Error).message === 'cancelled' || this.disposed) return;
       // The previous scene stays: nothing was changed before the file was read and checked.
-      this.loadError.textContent = t(`Not loaded: ${(error as Error).message}. The previous scene is kept.`, `Не загружено: ${(error as Error).message}. Прежняя сцена сохранена.`);
+      // A file the loader refused says what is wrong in both languages (error.ru, from the worker).
+      const { message, ru } = error as Error & { ru?: string };
+      this.loadError.textContent = t(`Not loaded: ${message}. The previous scene is kept.`, `Не загружено: ${ru ?? message}. Прежняя сцена сохранена.`);
     } finally {
       this.loadProgress.hidden = true;
       loader.terminate();

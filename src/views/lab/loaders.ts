@@ -37,16 +37,27 @@ export interface LoadedMesh {
   verticesRead: number;
   vertices: number;
   /** What the loader warned about, and what the lab did (e.g. skipped lines). */
-  notes: string[];
+  notes: Words[];
 }
 
-/** A file the lab cannot use; `message` names the file and says what is wrong, for a student to read. */
+/** What is wrong, in both of the interface's languages (the loader runs in a worker, which does not know the page's). */
+export interface Words { en: string; ru: string }
+
+/**
+ * A file the lab cannot use; `message` names the file and says what is wrong,
+ * for a student to read, and `ru` says the same in Russian.
+ */
 export class MeshLoadError extends Error {
-  constructor(readonly file: string, detail: string) {
-    super(`${file}: ${detail}`);
+  readonly ru: string;
+  constructor(readonly file: string, detail: Words) {
+    super(`${file}: ${detail.en}`);
     this.name = 'MeshLoadError';
+    this.ru = `${file}: ${detail.ru}`;
   }
 }
+
+const count = (n: number) => n.toLocaleString('en-US');
+const countRu = (n: number) => n.toLocaleString('ru-RU');
 
 export type LoadProgress = (fraction: number, phase: 'parse' | 'weld' | 'check') => void;
 
@@ -54,31 +65,37 @@ export type LoadProgress = (fraction: number, phase: 'parse' | 'weld' | 'check')
 export function formatOf(name: string): MeshFormat {
   const ext = /\.([^.]+)$/.exec(name)?.[1]?.toLowerCase();
   if (ext === 'obj' || ext === 'stl' || ext === 'ply') return ext;
-  throw new MeshLoadError(name, `the lab reads .obj, .stl and .ply files; this one ends in ${ext ? `.${ext}` : 'no extension'}`);
+  throw new MeshLoadError(name, {
+    en: `the lab reads .obj, .stl and .ply files; this one ends in ${ext ? `.${ext}` : 'no extension'}`,
+    ru: `лаборатория читает файлы .obj, .stl и .ply; у этого ${ext ? `расширение .${ext}` : 'нет расширения'}`,
+  });
 }
-
-const count = (n: number) => n.toLocaleString('en-US');
 
 export function loadMesh(name: string, data: ArrayBuffer, limits: LoadLimits = DEFAULT_LOAD_LIMITS, onProgress?: LoadProgress): LoadedMesh {
   const format = formatOf(name);
-  if (data.byteLength === 0) throw new MeshLoadError(name, 'the file is empty (0 bytes)');
+  if (data.byteLength === 0) throw new MeshLoadError(name, { en: 'the file is empty (0 bytes)', ru: 'файл пуст (0 байт)' });
   if (data.byteLength > limits.maxFileBytes) {
-    throw new MeshLoadError(name, `the file has ${count(data.byteLength)} bytes, over the lab's budget of ${count(limits.maxFileBytes)} bytes`);
+    throw new MeshLoadError(name, {
+      en: `the file has ${count(data.byteLength)} bytes, over the lab's budget of ${count(limits.maxFileBytes)} bytes`,
+      ru: `в файле ${countRu(data.byteLength)} байт, больше бюджета лаборатории (${countRu(limits.maxFileBytes)} байт)`,
+    });
   }
-  const notes: string[] = [];
+  const notes: Words[] = [];
   onProgress?.(0, 'parse');
   const geometries = parse(name, format, data, notes);
   onProgress?.(0.6, 'weld');
   const soup = collect(geometries);
   const triangles = soup.triangles;
   if (triangles === 0) {
-    throw new MeshLoadError(name, format === 'obj'
-      ? `no faces: the file has ${count(soup.vertices)} vertices (v lines) but no faces (f lines with three or more vertices)`
-      : format === 'ply' ? `no faces: the file has ${count(soup.vertices)} vertices but no element face, so there are no triangles to trace`
-        : 'no facets: the file holds no triangles');
+    throw new MeshLoadError(name, format === 'obj' ? noObjFaces(soup.vertices)
+      : format === 'ply' ? noPlyFaces(soup.vertices)
+        : { en: 'no facets: the file holds no triangles', ru: 'нет граней (facet): в файле нет треугольников' });
   }
   if (triangles > limits.maxTriangles) {
-    throw new MeshLoadError(name, `${count(triangles)} triangles, over the lab's budget of ${count(limits.maxTriangles)} triangles: simplify the mesh (e.g. decimate it) first`);
+    throw new MeshLoadError(name, {
+      en: `${count(triangles)} triangles, over the lab's budget of ${count(limits.maxTriangles)} triangles: simplify the mesh (e.g. decimate it) first`,
+      ru: `треугольников ${countRu(triangles)}, больше бюджета лаборатории (${countRu(limits.maxTriangles)}): сначала упростите модель (например, прореживанием)`,
+    });
   }
   // A coordinate that is not a finite number: find where it came from before welding hides it.
   const bad = firstNonFinite(soup.positions, soup.indices);
@@ -93,7 +110,7 @@ function text(data: ArrayBuffer): string {
   return new TextDecoder().decode(data);
 }
 
-function parse(name: string, format: MeshFormat, data: ArrayBuffer, notes: string[]): BufferGeometry[] {
+function parse(name: string, format: MeshFormat, data: ArrayBuffer, notes: Words[]): BufferGeometry[] {
   switch (format) {
     case 'obj': {
       const source = text(data);
@@ -105,14 +122,17 @@ function parse(name: string, format: MeshFormat, data: ArrayBuffer, notes: strin
       try {
         group = new OBJLoader().parse(source);
       } catch (error) {
-        throw new MeshLoadError(name, `three's OBJLoader could not read it (${(error as Error).message})`);
+        throw new MeshLoadError(name, { en: `three's OBJLoader could not read it (${(error as Error).message})`, ru: `OBJLoader из three.js не смог его прочесть (${(error as Error).message})` });
       } finally {
         console.warn = warn;
       }
       const scan = scanObj(source);
       if (scan.faults.length > 0) throw new MeshLoadError(name, scan.faults[0]);
-      if (scan.faces === 0) throw new MeshLoadError(name, `no faces: the file has ${count(scan.vertices)} vertices (v lines) but no faces (f lines with three or more vertices)`);
-      if (unexpected.length > 0) notes.push(`${unexpected.length} line(s) skipped by three's OBJLoader, the first: ${unexpected[0].replace(/^THREE\.OBJLoader: /, '')}`);
+      if (scan.faces === 0) throw new MeshLoadError(name, noObjFaces(scan.vertices));
+      if (unexpected.length > 0) {
+        const first = unexpected[0].replace(/^THREE\.OBJLoader: /, '');
+        notes.push({ en: `${unexpected.length} line(s) skipped by three's OBJLoader, the first: ${first}`, ru: `OBJLoader из three.js пропустил строк: ${unexpected.length}, первая: ${first}` });
+      }
       const out: BufferGeometry[] = [];
       group.traverse((o) => { if ((o as Mesh).isMesh) out.push((o as Mesh).geometry); });
       return out;
@@ -126,7 +146,7 @@ function parse(name: string, format: MeshFormat, data: ArrayBuffer, notes: strin
       try {
         return [new STLLoader().parse(data)];
       } catch (error) {
-        throw new MeshLoadError(name, `three's STLLoader could not read it (${(error as Error).message})`);
+        throw new MeshLoadError(name, { en: `three's STLLoader could not read it (${(error as Error).message})`, ru: `STLLoader из three.js не смог его прочесть (${(error as Error).message})` });
       }
     }
     case 'ply': {
@@ -136,14 +156,18 @@ function parse(name: string, format: MeshFormat, data: ArrayBuffer, notes: strin
         geometry = new PLYLoader().parse(data);
       } catch (error) {
         // A binary body shorter than the header says: the DataView read past the end.
-        throw new MeshLoadError(name, `${plyShortfall(header, data)} (three's PLYLoader: ${(error as Error).message})`);
+        const short = plyShortfall(header, data);
+        throw new MeshLoadError(name, { en: `${short.en} (three's PLYLoader: ${(error as Error).message})`, ru: `${short.ru} (PLYLoader из three.js: ${(error as Error).message})` });
       }
       const read = geometry.getAttribute('position')?.count ?? 0;
       if (read < header.vertices) {
-        throw new MeshLoadError(name, `the header announces element vertex ${count(header.vertices)}, but the file holds only ${count(read)} vertices: it is cut short`);
+        throw new MeshLoadError(name, {
+          en: `the header announces element vertex ${count(header.vertices)}, but the file holds only ${count(read)} vertices: it is cut short`,
+          ru: `заголовок объявляет element vertex ${countRu(header.vertices)}, а в файле только ${countRu(read)} вершин: он обрезан`,
+        });
       }
       if (header.faces === 0 || !geometry.getIndex()) {
-        throw new MeshLoadError(name, `no faces: the file has ${count(read)} vertices but no element face, so there are no triangles to trace`);
+        throw new MeshLoadError(name, noPlyFaces(read));
       }
       return [geometry];
     }
@@ -188,7 +212,7 @@ function firstNonFinite(positions: Float32Array, indices: Uint32Array): number {
 }
 
 /** Says where the non-finite coordinate of corner `corner` comes from: a line of an ASCII file, or an element. */
-function locateNonFinite(format: MeshFormat, data: ArrayBuffer, soup: { indices: Uint32Array }, corner: number): string {
+function locateNonFinite(format: MeshFormat, data: ArrayBuffer, soup: { indices: Uint32Array }, corner: number): Words {
   const triangle = Math.floor(corner / 3);
   if (format === 'stl') {
     const ascii = !isBinaryStl(data);
@@ -198,19 +222,22 @@ function locateNonFinite(format: MeshFormat, data: ArrayBuffer, soup: { indices:
       let seen = -1;
       for (let l = 0; l < lines.length; l++) {
         if (/^\s*vertex\b/i.test(lines[l]) && ++seen === corner) {
-          return `line ${l + 1}: facet ${count(triangle + 1)} has a vertex whose coordinate is not a number ("${lines[l].trim().slice(0, 60)}")`;
+          return stlNotANumber(l, triangle, lines[l]);
         }
       }
     }
-    return `facet ${count(triangle + 1)} has a vertex whose coordinate is not a number (NaN or infinite)`;
+    return { en: `facet ${count(triangle + 1)} has a vertex whose coordinate is not a number (NaN or infinite)`, ru: `у грани (facet) ${countRu(triangle + 1)} координата вершины — не число (NaN или бесконечность)` };
   }
   if (format === 'ply') {
     const vertex = soup.indices[corner];
     const header = plyHeader('', data);
-    const where = header.format === 'ascii' ? `line ${header.lines + 1 + vertex}: ` : '';
-    return `${where}element vertex ${count(vertex)} (counting from 0) has a coordinate that is not a number (NaN or infinite), used by face triangle ${count(triangle)}`;
+    const line = header.format === 'ascii' ? header.lines + 1 + vertex : 0;
+    return {
+      en: `${line ? `line ${line}: ` : ''}element vertex ${count(vertex)} (counting from 0) has a coordinate that is not a number (NaN or infinite), used by face triangle ${count(triangle)}`,
+      ru: `${line ? `строка ${line}: ` : ''}у вершины element vertex ${countRu(vertex)} (счёт с 0) координата — не число (NaN или бесконечность); её использует треугольник ${countRu(triangle)}`,
+    };
   }
-  return `triangle ${count(triangle + 1)} has a vertex whose coordinate is not a number (NaN or infinite)`;
+  return { en: `triangle ${count(triangle + 1)} has a vertex whose coordinate is not a number (NaN or infinite)`, ru: `у треугольника ${countRu(triangle + 1)} координата вершины — не число (NaN или бесконечность)` };
 }
 
 /**
@@ -218,8 +245,8 @@ function locateNonFinite(format: MeshFormat, data: ArrayBuffer, soup: { indices:
  * coordinates are not numbers, a face with fewer than three vertices, a face
  * index that points past the vertices defined so far (or is 0). Each with its line.
  */
-export function scanObj(source: string): { faults: string[]; vertices: number; faces: number } {
-  const faults: string[] = [];
+export function scanObj(source: string): { faults: Words[]; vertices: number; faces: number } {
+  const faults: Words[] = [];
   let faces = 0;
   const lines = source.split(/\r\n|\r|\n/);
   let vertices = 0;
@@ -229,18 +256,18 @@ export function scanObj(source: string): { faults: string[]; vertices: number; f
       const parts = line.split(/\s+/);
       const xyz = parts.slice(1, 4).map(Number);
       if (parts.length < 4 || xyz.some((x) => !Number.isFinite(x))) {
-        faults.push(`line ${l + 1}: vertex ${count(vertices + 1)} "${line.slice(0, 60)}" needs three finite numbers x y z`);
+        faults.push({ en: `line ${l + 1}: vertex ${count(vertices + 1)} "${line.slice(0, 60)}" needs three finite numbers x y z`, ru: `строка ${l + 1}: вершине ${countRu(vertices + 1)} "${line.slice(0, 60)}" нужны три конечных числа x y z` });
       }
       vertices++;
     } else if (line.startsWith('f ') || line.startsWith('f\t')) {
       const corners = line.split(/\s+/).slice(1).filter((c) => c.length > 0);
-      if (corners.length < 3) { faults.push(`line ${l + 1}: the face "${line.slice(0, 60)}" has ${corners.length} vertices; a face needs at least three`); continue; }
+      if (corners.length < 3) { faults.push({ en: `line ${l + 1}: the face "${line.slice(0, 60)}" has ${corners.length} vertices; a face needs at least three`, ru: `строка ${l + 1}: у грани "${line.slice(0, 60)}" вершин ${corners.length}; грани нужно не меньше трёх` }); continue; }
       faces++;
       for (const c of corners) {
         const raw = Number(c.split('/')[0]);
         const resolved = raw < 0 ? vertices + raw + 1 : raw;
         if (!Number.isInteger(raw) || raw === 0 || resolved < 1 || resolved > vertices) {
-          faults.push(`line ${l + 1}: the face "${line.slice(0, 60)}" refers to vertex ${c.split('/')[0]}, but ${count(vertices)} vertices are defined before it (OBJ counts from 1)`);
+          faults.push({ en: `line ${l + 1}: the face "${line.slice(0, 60)}" refers to vertex ${c.split('/')[0]}, but ${count(vertices)} vertices are defined before it (OBJ counts from 1)`, ru: `строка ${l + 1}: грань "${line.slice(0, 60)}" ссылается на вершину ${c.split('/')[0]}, а до неё определено вершин: ${countRu(vertices)} (OBJ считает с 1)` });
           break;
         }
       }
@@ -250,8 +277,8 @@ export function scanObj(source: string): { faults: string[]; vertices: number; f
 }
 
 /** ASCII STL faults: a "vertex" line without three finite numbers (three's STLLoader skips it with a console message). */
-export function scanStlAscii(source: string): string[] {
-  const faults: string[] = [];
+export function scanStlAscii(source: string): Words[] {
+  const faults: Words[] = [];
   const lines = source.split(/\r\n|\r|\n/);
   let corner = 0;
   for (let l = 0; l < lines.length && faults.length < 5; l++) {
@@ -259,7 +286,7 @@ export function scanStlAscii(source: string): string[] {
     if (!/^vertex\b/i.test(line)) continue;
     const xyz = line.split(/\s+/).slice(1);
     if (xyz.length !== 3 || xyz.some((x) => !Number.isFinite(Number(x)))) {
-      faults.push(`line ${l + 1}: facet ${count(Math.floor(corner / 3) + 1)} has a vertex whose coordinate is not a number ("${line.slice(0, 60)}")`);
+      faults.push(stlNotANumber(l, Math.floor(corner / 3), line));
     }
     corner++;
   }
@@ -284,13 +311,19 @@ function isBinaryStl(data: ArrayBuffer): boolean {
 function checkStl(name: string, data: ArrayBuffer): void {
   if (!isBinaryStl(data)) return;
   if (data.byteLength < 84) {
-    throw new MeshLoadError(name, `a binary STL starts with an 84-byte header (80 bytes of text and the triangle count), but the file has only ${count(data.byteLength)} bytes`);
+    throw new MeshLoadError(name, {
+      en: `a binary STL starts with an 84-byte header (80 bytes of text and the triangle count), but the file has only ${count(data.byteLength)} bytes`,
+      ru: `двоичный STL начинается с заголовка в 84 байта (80 байт текста и число треугольников), а в файле всего ${countRu(data.byteLength)} байт`,
+    });
   }
   const n = new DataView(data).getUint32(80, true);
   const expected = 84 + 50 * n;
   if (data.byteLength < expected) {
     const whole = Math.floor((data.byteLength - 84) / 50);
-    throw new MeshLoadError(name, `the binary STL header announces ${count(n)} triangles (${count(expected)} bytes), but the file has ${count(data.byteLength)} bytes: it is cut short after triangle ${count(whole)}`);
+    throw new MeshLoadError(name, {
+      en: `the binary STL header announces ${count(n)} triangles (${count(expected)} bytes), but the file has ${count(data.byteLength)} bytes: it is cut short after triangle ${count(whole)}`,
+      ru: `заголовок двоичного STL объявляет треугольников: ${countRu(n)} (${countRu(expected)} байт), а в файле ${countRu(data.byteLength)} байт: он обрезан после треугольника ${countRu(whole)}`,
+    });
   }
 }
 
@@ -313,9 +346,9 @@ const PLY_SIZES: Record<string, number> = {
 function plyHeader(name: string, data: ArrayBuffer): PlyHeader {
   const bytes = new Uint8Array(data, 0, Math.min(data.byteLength, 1 << 16));
   const head = new TextDecoder('latin1').decode(bytes);
-  if (!/^ply\r?\n/.test(head)) throw new MeshLoadError(name, 'not a PLY file: its first line must be "ply"');
+  if (!/^ply\r?\n/.test(head)) throw new MeshLoadError(name, { en: 'not a PLY file: its first line must be "ply"', ru: 'это не файл PLY: его первая строка должна быть "ply"' });
   const end = /end_header\r?\n/.exec(head);
-  if (!end) throw new MeshLoadError(name, 'the PLY header never ends: no "end_header" line in the first 64 KiB');
+  if (!end) throw new MeshLoadError(name, { en: 'the PLY header never ends: no "end_header" line in the first 64 KiB', ru: 'заголовок PLY не кончается: в первых 64 КиБ нет строки "end_header"' });
   const headerText = head.slice(0, end.index + end[0].length);
   const lines = headerText.split(/\r?\n/).filter((l) => l.length > 0);
   let format = '', vertices = 0, faces = 0, vertexBytes = 0, element = '';
@@ -324,29 +357,53 @@ function plyHeader(name: string, data: ArrayBuffer): PlyHeader {
     if (parts[0] === 'format') {
       format = parts[1];
       if (!['ascii', 'binary_little_endian', 'binary_big_endian'].includes(format)) {
-        throw new MeshLoadError(name, `line ${i + 1}: unknown PLY format "${format}" (ascii, binary_little_endian or binary_big_endian)`);
+        throw new MeshLoadError(name, { en: `line ${i + 1}: unknown PLY format "${format}" (ascii, binary_little_endian or binary_big_endian)`, ru: `строка ${i + 1}: неизвестный формат PLY "${format}" (ascii, binary_little_endian или binary_big_endian)` });
       }
     } else if (parts[0] === 'element') {
       element = parts[1];
       const n = Number(parts[2]);
-      if (!Number.isInteger(n) || n < 0) throw new MeshLoadError(name, `line ${i + 1}: "element ${parts[1]} ${parts[2]}" needs a whole number of elements`);
+      if (!Number.isInteger(n) || n < 0) throw new MeshLoadError(name, { en: `line ${i + 1}: "element ${parts[1]} ${parts[2]}" needs a whole number of elements`, ru: `строка ${i + 1}: в "element ${parts[1]} ${parts[2]}" число элементов должно быть целым` });
       if (element === 'vertex') vertices = n;
       if (element === 'face') faces = n;
     } else if (parts[0] === 'property' && element === 'vertex') {
       vertexBytes = parts[1] === 'list' || !(parts[1] in PLY_SIZES) || vertexBytes < 0 ? -1 : vertexBytes + PLY_SIZES[parts[1]];
     }
   }
-  if (!format) throw new MeshLoadError(name, 'the PLY header has no "format" line');
+  if (!format) throw new MeshLoadError(name, { en: 'the PLY header has no "format" line', ru: 'в заголовке PLY нет строки "format"' });
   return { format, vertices, faces, vertexBytes, headerBytes: new TextEncoder().encode(headerText).length, lines: lines.length };
 }
 
-function plyShortfall(h: PlyHeader, data: ArrayBuffer): string {
+function plyShortfall(h: PlyHeader, data: ArrayBuffer): Words {
   if (h.format !== 'ascii' && h.vertexBytes > 0) {
     const body = data.byteLength - h.headerBytes;
     const whole = Math.floor(body / h.vertexBytes);
-    if (whole < h.vertices) return `the file ends inside element vertex: the header announces ${count(h.vertices)} vertices, the file holds ${count(whole)}`;
+    if (whole < h.vertices) {
+      return { en: `the file ends inside element vertex: the header announces ${count(h.vertices)} vertices, the file holds ${count(whole)}`, ru: `файл обрывается внутри element vertex: заголовок объявляет вершин ${countRu(h.vertices)}, в файле ${countRu(whole)}` };
+    }
   }
-  return `the file ends inside element face: the header announces ${count(h.faces)} faces after ${count(h.vertices)} vertices`;
+  return { en: `the file ends inside element face: the header announces ${count(h.faces)} faces after ${count(h.vertices)} vertices`, ru: `файл обрывается внутри element face: заголовок объявляет граней ${countRu(h.faces)} после вершин: ${countRu(h.vertices)}` };
+}
+
+/** The messages said in more than one place. */
+function noObjFaces(vertices: number): Words {
+  return {
+    en: `no faces: the file has ${count(vertices)} vertices (v lines) but no faces (f lines with three or more vertices)`,
+    ru: `нет граней: в файле вершин ${countRu(vertices)} (строки v), но нет граней (строк f с тремя и более вершинами)`,
+  };
+}
+
+function noPlyFaces(vertices: number): Words {
+  return {
+    en: `no faces: the file has ${count(vertices)} vertices but no element face, so there are no triangles to trace`,
+    ru: `нет граней: в файле вершин ${countRu(vertices)}, но нет element face, так что трассировать нечего`,
+  };
+}
+
+function stlNotANumber(line: number, triangle: number, text: string): Words {
+  return {
+    en: `line ${line + 1}: facet ${count(triangle + 1)} has a vertex whose coordinate is not a number ("${text.trim().slice(0, 60)}")`,
+    ru: `строка ${line + 1}: у грани (facet) ${countRu(triangle + 1)} координата вершины — не число ("${text.trim().slice(0, 60)}")`,
+  };
 }
 
 /**

@@ -8,7 +8,7 @@ import type { AABB, TriangleMesh } from '../../core/types';
 import type { Camera } from '../../core/measure/rays';
 import type { LabRow, LabScene, MeasureSettings } from '../../core/measure/measure';
 import type { LabConfig } from '../../core/measure/configs';
-import type { LoadLimits, MeshFormat } from './loaders';
+import type { LoadLimits, MeshFormat, Words } from './loaders';
 
 /** A scene: a bundled one by id (the worker makes it), or the user's mesh itself. */
 export type SceneSource = { kind: 'bundled'; id: string } | { kind: 'mesh'; name: string; mesh: TriangleMesh };
@@ -38,5 +38,6 @@ export type FromWorker =
   | { type: 'progress'; job: number; fraction: number; phase: string }
   | { type: 'row'; job: number; row: LabRow }
   | { type: 'mesh'; job: number; key: string; mesh: TriangleMesh }
-  | { type: 'loaded'; job: number; name: string; format: MeshFormat; mesh: TriangleMesh; triangles: number; vertices: number; notes: string[] }
-  | { type: 'error'; job: number; message: string };
+  | { type: 'loaded'; job: number; name: string; format: MeshFormat; mesh: TriangleMesh; triangles: number; vertices: number; notes: Words[] }
+  /** `messageRu`: the same in Russian, where the worker knows it (a file the loader refused). */
+  | { type: 'error'; job: number; message: string; messageRu?: string };

@@ -104,7 +104,7 @@ let queue = Promise.resolve();
 scope.onmessage = (event) => {
   const m = event.data;
   queue = queue.then(() => handle(m)).catch((error: unknown) => {
-    const message = error instanceof MeshLoadError || error instanceof Error ? error.message : String(error);
-    post({ type: 'error', job: m.job, message });
+    const message = error instanceof Error ? error.message : String(error);
+    post({ type: 'error', job: m.job, message, ...(error instanceof MeshLoadError ? { messageRu: error.ru } : {}) });
   });
 };

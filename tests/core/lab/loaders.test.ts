@@ -34,7 +34,7 @@ describe('loading good files', () => {
     const source = readFileSync('tests/fixtures/meshes/cube.obj', 'utf8').replace('o cube', 'o cube\nbevel off');
     const loaded = loadMesh('odd.obj', new TextEncoder().encode(source).buffer as ArrayBuffer);
     expect(loaded.triangles).toBe(12);
-    expect(loaded.notes[0]).toMatch(/1 line\(s\) skipped by three's OBJLoader, the first: Unexpected line: "bevel off"/);
+    expect(loaded.notes[0].en).toMatch(/1 line\(s\) skipped by three's OBJLoader, the first: Unexpected line: "bevel off"/);
   });
 
   it('a binary STL of a million triangles loads (and welds its corners)', () => {
@@ -79,6 +79,11 @@ describe('loading broken files: the message names the file and what is wrong', (
       expect(error).toBeInstanceOf(MeshLoadError);
       expect((error as MeshLoadError).file).toBe(file);
       expect((error as Error).message).toMatch(message);
+      // The Russian page says the same: the file's name, Russian words, the same numbers in the same order.
+      const ru = (error as MeshLoadError).ru;
+      expect(ru.startsWith(`${file}: `)).toBe(true);
+      expect(ru).toMatch(/[а-яё]{3}/);
+      expect(ru.match(/\d+/g)).toEqual((error as Error).message.match(/\d+/g));
     });
   }
 
