@@ -16,7 +16,7 @@
 import { race, RACE_KEYS, type RaceInfo, type RaceMessage, type RaceRun, type RaceSettings } from './bart-race';
 import { timingOf, spread } from '../../core/measure/stats';
 import { el } from '../base/dom';
-import { t } from '../base/i18n';
+import { formatNumber, t } from '../base/i18n';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 
 export const bihBartWidget = defineWidget({
@@ -176,8 +176,8 @@ class BihBartWidget implements Widget {
   }
 
   private fill(runs: Record<Key, Run> | null, info: RaceInfo | null): void {
-    const fmt = (x: number, digits = 2) => (Number.isFinite(x) ? x.toLocaleString('en-US', { maximumFractionDigits: digits, minimumFractionDigits: digits }) : '—');
-    const ms = (x: number) => (Number.isFinite(x) ? Math.round(x).toLocaleString('en-US') : '—');
+    const fmt = (x: number, digits = 2) => (Number.isFinite(x) ? formatNumber(x, digits) : '—');
+    const ms = (x: number) => (Number.isFinite(x) ? formatNumber(x, 0) : '—');
     const frames = info?.frames ?? 0;
     const fps = (totalMs: number) => (frames > 0 ? frames / (totalMs / 1000) : NaN);
     const ours = (key: Key, value: (r: Run) => string) => (runs ? value(runs[key]) : '—');
@@ -193,7 +193,7 @@ class BihBartWidget implements Widget {
       row('full-fps', t(`b) ${LECTURE.raysPerPixel} (lecture) / ${fmt(rpp, 3)} (here) rays a pixel: average fps`, `б) ${LECTURE.raysPerPixel} (лекция) / ${fmt(rpp, 3)} (здесь) лучей на пиксель: средний fps`), [fmt(LECTURE.fullFps.kd), fmt(LECTURE.fullFps.bih), ours('kdtree', (r) => fmt(fps(r.fullMs))), ours('bih', (r) => fmt(fps(r.fullMs)))]),
       row('full-ms', t('b) total time, ms', 'б) общее время, мс'), [ms(LECTURE.fullMs.kd), ms(LECTURE.fullMs.bih), ours('kdtree', (r) => ms(r.fullMs)), ours('bih', (r) => ms(r.fullMs))]),
       row('build-ms', t('of which rebuilding, ms (all frames)', 'из них перестройка, мс (все кадры)'), ['', '', ours('kdtree', (r) => ms(r.buildMs)), ours('bih', (r) => ms(r.buildMs))]));
-    const ratio = (a: number, b: number) => (Number.isFinite(a / b) ? `${(a / b).toFixed(2)}×` : '—');
+    const ratio = (a: number, b: number) => (Number.isFinite(a / b) ? `${formatNumber(a / b, 2)}×` : '—');
     const lines = [t(
       `Lecture: the BIH is ${ratio(LECTURE.primaryFps.bih, LECTURE.primaryFps.kd)} as fast with primary rays and ${ratio(LECTURE.fullFps.bih, LECTURE.fullFps.kd)} with ~4 rays a pixel: the cheaper the tracing, the more the rebuild decides.`,
       `Лекция: BIH быстрее в ${ratio(LECTURE.primaryFps.bih, LECTURE.primaryFps.kd)} на первичных лучах и в ${ratio(LECTURE.fullFps.bih, LECTURE.fullFps.kd)} при ~4 лучах на пиксель: чем дешевле трассировка, тем больше решает перестройка.`)];

@@ -12,7 +12,7 @@ import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
 import { drawRay, rayDrag } from '../base/ray2d';
 import { el } from '../base/dom';
-import { t } from '../base/i18n';
+import { formatNumber, t } from '../base/i18n';
 import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
 import { kindsOfSteps } from '../kit/events';
@@ -68,7 +68,7 @@ class BvhSpheresWidget implements Widget {
     this.element = el('div', { class: 'widget bvh-spheres', 'data-widget': 'bvh-spheres' },
       el('p', { class: 'widget-lead' }, t(
         `The same nodes bounded two ways. Summed over all nodes, the spheres' surface is ${(tight.sphereArea / tight.boxArea).toFixed(1)}x the boxes': a looser bound, so a ray meets more of them.`,
-        `Одни и те же узлы в двух оболочках. Суммарная площадь сфер в ${(tight.sphereArea / tight.boxArea).toFixed(1)} раза больше, чем у боксов: оболочка свободнее, и луч задевает их чаще.`)),
+        `Одни и те же узлы в двух оболочках. Суммарная площадь сфер в ${formatNumber(tight.sphereArea / tight.boxArea, 1)} раза больше, чем у боксов: оболочка свободнее, и луч задевает их чаще.`)),
       el('div', { class: 'pictures' },
         el('figure', {}, this.boxesView.element, el('figcaption', {}, t('boxes (AABB tree)', 'боксы (дерево AABB)'))),
         el('figure', {}, this.spheresView.element, el('figcaption', {}, t('spheres on the same partition (stepped)', 'сферы на том же разбиении (по шагам)')))),

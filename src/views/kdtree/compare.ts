@@ -12,7 +12,7 @@
  */
 import { Canvas2D } from '../base/canvas2d';
 import { el } from '../base/dom';
-import { t } from '../base/i18n';
+import { formatNumber, t } from '../base/i18n';
 import { markBusy } from '../base/ready';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { type CompareJob, type CompareMessage, type Counts } from './compare-work';
@@ -114,7 +114,7 @@ class KdCompareWidget implements Widget {
       case 'built': {
         const row = this.rows[m.build];
         row.built = true;
-        [m.sahCost.toFixed(1), String(m.nodes), String(m.leaves), String(m.maxDepth)].forEach((text, i) => { row.cells[i].textContent = text; });
+        [formatNumber(m.sahCost, 1), formatNumber(m.nodes), formatNumber(m.leaves), String(m.maxDepth)].forEach((text, i) => { row.cells[i].textContent = text; });
         const view = this.views[m.build], tree = m.tree;
         if (tree) {
           view.draw = (g, c) => { drawRoot(g, c, tree[0]); drawSplits(g, c, tree); drawPrimitives(g, c, this.scene, new Set(), -1); };
@@ -170,8 +170,8 @@ class KdCompareWidget implements Widget {
       if (final) row.cells[6].textContent = row.built ? t('no rays traced', 'лучи не трассированы') : t('not built (cancelled)', 'не построено (отменено)');
       return;
     }
-    row.cells[4].textContent = (c.visited / c.rays).toFixed(2);
-    row.cells[5].textContent = (c.tested / c.rays).toFixed(2);
+    row.cells[4].textContent = formatNumber(c.visited / c.rays, 2);
+    row.cells[5].textContent = formatNumber(c.tested / c.rays, 2);
     const verdict = row.cells[6];
     verdict.className = c.wrong ? 'bad' : 'good';
     const agree = c.wrong ? t(`${c.wrong} differ!`, `расходятся: ${c.wrong}!`) : t('all agree', 'все совпали');

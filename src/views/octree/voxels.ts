@@ -8,7 +8,7 @@ import * as THREE from 'three';
 import { Octree, octreeCells } from '../../core/octree';
 import { ThreeView } from '../base/three-view';
 import { el, selectField } from '../base/dom';
-import { t } from '../base/i18n';
+import { formatNumber, t } from '../base/i18n';
 import { StatePanel } from '../panels/state-panel';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { mesh, type MeshName } from '../base/meshes';
@@ -87,13 +87,13 @@ class OctreeVoxelsWidget implements Widget {
     if (frame) this.view.frameBox(new THREE.Vector3(...b.min), new THREE.Vector3(...b.max));
     this.view.requestRender();
     this.state.show([
-      [t('build', 'построение'), `${buildMs.toFixed(0)} ms`],
+      [t('build', 'построение'), `${formatNumber(buildMs)} ${t('ms', 'мс')}`],
       [t('leaves', 'листьев'), stats.leaves],
       [t('occupied (drawn)', 'занятых (нарисовано)'), occupied],
-      [t('empty leaves', 'пустых листьев'), `${stats.leaves - occupied} (${(100 * (stats.leaves - occupied) / stats.leaves).toFixed(0)}%)`],
-      [t('references per triangle', 'ссылок на треугольник'), stats.referencesPerPrimitive.toFixed(2)],
+      [t('empty leaves', 'пустых листьев'), `${stats.leaves - occupied} (${formatNumber(100 * (stats.leaves - occupied) / stats.leaves)}${t('%', ' %')})`],
+      [t('references per triangle', 'ссылок на треугольник'), formatNumber(stats.referencesPerPrimitive, 2)],
       [t('depth', 'глубина'), stats.maxDepth],
-      [t('memory', 'память'), `${(stats.bytes / 1024).toFixed(1)} KiB`],
+      [t('memory', 'память'), `${formatNumber(stats.bytes / 1024, 1)} ${t('KiB', 'КиБ')}`],
     ]);
     this.ctx.onState?.({ ...this.v });
   }
