@@ -7,7 +7,7 @@
  * any order and are painted where they belong.
  */
 import { el } from '../base/dom';
-import { t } from '../base/i18n';
+import { formatNumber, t } from '../base/i18n';
 import type { Tile } from '../../core/measure/frame';
 import { PIXEL_EXTRA, PIXEL_MISSED, PIXEL_SAME, PIXEL_SHADOW, PIXEL_T, PIXEL_WRONG } from '../../core/measure/frame';
 
@@ -124,7 +124,7 @@ export class Pictures {
     const what = this.kind === 'nodes' ? t('nodes', 'узлов') : t('triangles', 'треугольников');
     this.costLegend.replaceChildren(
       el('span', {}, '0'), bar, el('span', {}, `≥ ${top}`),
-      el('span', { class: 'muted' }, t(` ${what} a ray; mean ${mean.toFixed(1)}, largest ${sorted[sorted.length - 1] ?? 0}`, ` ${what} на луч; в среднем ${mean.toFixed(1)}, максимум ${sorted[sorted.length - 1] ?? 0}`)));
+      el('span', { class: 'muted' }, t(` ${what} a ray; mean ${formatNumber(mean, 1)}, largest ${sorted[sorted.length - 1] ?? 0}`, ` ${what} на луч; в среднем ${formatNumber(mean, 1)}, максимум ${sorted[sorted.length - 1] ?? 0}`)));
     this.cost.dataset.mean = String(mean);
   }
 
