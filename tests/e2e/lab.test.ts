@@ -208,8 +208,8 @@ describe('the trade-offs lab', () => {
     await page.getByTestId('bvh-fps-run').click();
     await page.waitForSelector('.bvh-fps[data-done="true"]', { timeout: 60_000 });
     const workers = await page.evaluate(() => Math.max(1, Math.min(8, navigator.hardwareConcurrency || 2)));
-    await expect(page.getByTestId('bvh-fps-one').innerText()).resolves.toMatch(/64x48\s+[\d.]+\s+[\d.]+\s+1\.00×/);
-    await expect(page.getByTestId('bvh-fps-ours').innerText()).resolves.toMatch(/64x48\s+[\d.]+\s+[\d.]+\s+[\d.]+×/);
+    await expect(page.getByTestId('bvh-fps-one').innerText()).resolves.toMatch(/64x48\s+[\d.,]+\s+[\d.,]+\s+1\.00×/);
+    await expect(page.getByTestId('bvh-fps-ours').innerText()).resolves.toMatch(/64x48\s+[\d.,]+\s+[\d.,]+\s+[\d.,]+×/);
     const result = await page.getByTestId('bvh-fps-result').innerText();
     expect(result).toMatch(new RegExp(`Cores reported by the browser: \\d+; workers started: ${workers}\\.`));
     expect(result).toMatch(/Tracing only \(first hits\).*Shading the picture on the page took [\d.]+ ms more, not counted above/);

@@ -70,9 +70,9 @@ describe('BVH vs BruteForce', () => {
     }
   }
 
-  it("binned on the longest axis only (binAxes 'longest'): same nearest hit and any-hit", () => {
-    fc.assert(fc.property(scene, fc.array(ray, { minLength: 1, maxLength: 12 }), fc.integer({ min: 1, max: 16 }), (mesh, rays, leafSize) => {
-      const bvh = new BVH(mesh, { builder: 'binned', binAxes: 'longest', leafSize });
+  it("binned on the longest axis only, or on it first (binAxes 'longest', 'adaptive'): same nearest hit and any-hit", () => {
+    fc.assert(fc.property(scene, fc.array(ray, { minLength: 1, maxLength: 12 }), fc.integer({ min: 1, max: 16 }), fc.constantFrom('longest', 'adaptive' as const), (mesh, rays, leafSize, binAxes) => {
+      const bvh = new BVH(mesh, { builder: 'binned', binAxes, leafSize });
       const brute = new BruteForce(mesh);
       for (const r of rays) {
         expect(bvh.intersect(r)).toEqual(brute.intersect(r));
@@ -85,7 +85,7 @@ describe('BVH vs BruteForce', () => {
     const mesh = randomSoup(BIN_SAMPLE * 4, 5, 0.1);
     const brute = new BruteForce(mesh);
     const out = { t: 0, triangle: -1, u: 0, v: 0 };
-    for (const binAxes of ['all', 'longest'] as const) {
+    for (const binAxes of ['all', 'longest', 'adaptive'] as const) {
       const bvh = new BVH(mesh, { builder: 'binned', binAxes });
       fc.assert(fc.property(ray, (r) => {
         const expected = brute.intersect(r);

@@ -26,14 +26,15 @@ import { createSweep, splitSweep, sweepBytes, type SweepEvent } from './buildSwe
 import { mortonOrder, splitLbvh, type LbvhEvent } from './buildLbvh';
 
 export type BvhBuilder = 'median' | 'binned' | 'sweep' | 'lbvh';
+export type BvhBinAxes = 'all' | 'longest' | 'adaptive';
 
 export interface BvhBuildOptions {
   /** How a range splits. Default 'binned' (Wald 2007). */
   builder?: BvhBuilder;
   /** Bins an axis for 'binned'. Default 16 (2..256). */
   bins?: number;
-  /** Which axes 'binned' bins: 'all' three, or only the 'longest' of the centroid bounds (Wald 2007). Default 'all'. */
-  binAxes?: 'all' | 'longest';
+  /** Which axes 'binned' bins: 'all' three, only the 'longest' of the centroid bounds (Wald 2007), or the longest first and the others when its best plane is poor ('adaptive'). Default 'all'. */
+  binAxes?: BvhBinAxes;
   /** A range of at most this many primitives becomes a leaf. Default 4 (1..16). */
   leafSize?: number;
   /** Storage of node bounds. Default 'float32' (rounded outward, 32-byte nodes). */
@@ -98,7 +99,7 @@ export function resolveBuildOptions(options?: BvhBuildOptions | null): ResolvedB
 /** The build options out of options already checked by a schema that includes BVH_BUILD_SCHEMA. */
 export function buildOptionsOf(o: Record<string, unknown>): ResolvedBuildOptions {
   return {
-    builder: o.builder as BvhBuilder, bins: o.bins as number, binAxes: o.binAxes as 'all' | 'longest',
+    builder: o.builder as BvhBuilder, bins: o.bins as number, binAxes: o.binAxes as BvhBinAxes,
     leafSize: o.leafSize as number, precision: o.precision as BvhPrecision, maxBytes: o.maxBytes as number,
   };
 }

@@ -15,7 +15,10 @@
  *   them: the plane is chosen from estimates anyway, while the partition and
  *   the children's boxes still use every primitive;
  * - binAxes 'longest' bins one axis, the longest of the centroid bounds, as
- *   in Wald's paper: one bin update a primitive instead of three.
+ *   in Wald's paper: one bin update a primitive instead of three;
+ * - binAxes 'adaptive' bins the longest axis first and the other two only
+ *   when its best plane is poor (POOR_SPLIT): most nodes pay for one axis,
+ *   the nodes where another axis matters still get it.
  *
  * The passes over the primitives are where a build spends its time, so they
  * are written out flat (locals, no small helper calls), and the partition
@@ -46,6 +49,18 @@ const scale = new Float64Array(3);
 /** Nodes with more primitives than this bin a strided sample of about this many. */
 export const BIN_SAMPLE = 2048;
 
+/**
+ * binAxes 'adaptive' bins the other two axes as well when the longest axis's
+ * best plane leaves the children this much of the node's work or more:
+ * (cost - C_trav) / (C_isect * N), the children's area-weighted share of the
+ * primitives. A good split of a long node sits near 0.5 (two halves of about
+ * half the area each); long primitives spanning the plane push it towards 1.
+ */
+export const POOR_SPLIT = 0.65;
+
+// The best plane found so far in this node (sweepAxis updates it).
+let bestCost = Infinity, bestAxis = -1, bestBin = -1;
+
 export function splitBinned(
   state: BuildState, start: number, end: number, box: Float64Array, centroid: Float64Array,
   node: number, trace?: Tracer<BvhBuildEvent>,
@@ -54,7 +69,7 @@ export function splitBinned(
   // Small nodes get fewer bins (at least 4, about one a 4 primitives): the bins'
   // fixed cost would otherwise dominate near the leaves, for almost no SAH gain.
   const bins = Math.min(state.options.bins, Math.max(4, count >> 2));
-  // Which axes can be split at all (centroid extent > 0), and the bins reset.
+  // Which axes can be split at all (centroid extent > 0).
   // Bin index = floor((2 * centre - 2 * centroidMin) * scale): boxes give 2 * centre
   // as min + max, so the factor 1/2 goes into the scale.
   for (let a = 0; a < 3; a++) {
@@ -63,82 +78,43 @@ export function splitBinned(
     scale[a] = extent > 0 && Number.isFinite(s) ? s : 0;
   }
   if (scale[0] === 0 && scale[1] === 0 && scale[2] === 0) return -1;
-  // 'longest': Wald's (2007) cheaper variant, one axis only, the longest of the centroid bounds.
-  const oneAxis = state.options.binAxes === 'longest';
-  if (oneAxis) {
-    const axis = longestAxis(centroid);
-    for (let a = 0; a < 3; a++) if (a !== axis) scale[a] = 0;
-  }
-  binCount.fill(0, 0, 3 * MAX_BINS);
-  for (let a = 0; a < 3; a++) {
-    for (let o = 6 * a * MAX_BINS, e = o + 6 * bins; o < e; o += 6) {
-      binBox[o] = binBox[o + 1] = binBox[o + 2] = Infinity;
-      binBox[o + 3] = binBox[o + 4] = binBox[o + 5] = -Infinity;
-    }
-  }
 
   // @step bin-costs
-  // One pass: each primitive goes into one bin on every axis.
   const last = bins - 1;
   // A big node bins a sample: every step-th primitive, about BIN_SAMPLE of them.
   // The plane it picks is as good (the bins' counts and boxes are estimates
   // either way); the partition below still puts EVERY primitive by the same
   // arithmetic and measures the children's exact boxes.
   const step = count > BIN_SAMPLE ? count / BIN_SAMPLE : 1;
-  if (oneAxis) {
-    const axis = scale[0] > 0 ? 0 : scale[1] > 0 ? 1 : 2;
-    binOneAxis(state.boxes, start, end, step, axis, centroid[axis], last);
-  } else {
-    binPrimitives(state.boxes, start, end, step, centroid, last);
-  }
-
-  // Sweep each axis: SA * N of the right side from the right, then the cost of each plane from the left.
-  const nodeArea = area(box[0], box[1], box[2], box[3], box[4], box[5]);
   // Costs count primitives: a sample's counts are scaled up to the node's.
   const weight = count > BIN_SAMPLE ? count / Math.ceil(count / step) : 1;
+  const nodeArea = area(box[0], box[1], box[2], box[3], box[4], box[5]);
   const leafCost = SAH_INTERSECTION_COST * count;
-  let bestCost = Infinity, bestAxis = -1, bestBin = -1;
-  for (let a = 0; a < 3; a++) {
-    if (scale[a] === 0) continue;
-    const base = a * MAX_BINS;
-    let n = 0;
-    let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
-    for (let i = last; i > 0; i--) {
-      const c = binCount[base + i];
-      if (c > 0) {
-        const o = 6 * (base + i);
-        n += c;
-        if (binBox[o] < x0) x0 = binBox[o]; if (binBox[o + 1] < y0) y0 = binBox[o + 1]; if (binBox[o + 2] < z0) z0 = binBox[o + 2];
-        if (binBox[o + 3] > x1) x1 = binBox[o + 3]; if (binBox[o + 4] > y1) y1 = binBox[o + 4]; if (binBox[o + 5] > z1) z1 = binBox[o + 5];
-      }
-      rightCost[i] = n > 0 ? area(x0, y0, z0, x1, y1, z1) * n : -1;
+  bestCost = Infinity; bestAxis = -1; bestBin = -1;
+  if (state.options.binAxes === 'all') {
+    // One pass: each primitive goes into one bin on every axis.
+    for (let a = 0; a < 3; a++) resetBins(a, bins);
+    binPrimitives(state.boxes, start, end, step, centroid, last);
+    for (let a = 0; a < 3; a++) if (scale[a] > 0) sweepAxis(a, bins, weight, nodeArea, count, centroid, node, trace);
+  } else {
+    // 'longest': Wald's (2007) cheaper variant, one axis only, the longest of the centroid bounds.
+    const first = longestAxis(centroid);
+    if (scale[first] > 0) {
+      resetBins(first, bins);
+      binOneAxis(state.boxes, start, end, step, first, centroid[first], last);
+      sweepAxis(first, bins, weight, nodeArea, count, centroid, node, trace);
     }
-    const costs: number[] | null = trace ? [] : null;
-    let leftCount = 0;
-    x0 = y0 = z0 = Infinity; x1 = y1 = z1 = -Infinity;
-    for (let i = 0; i < last; i++) {
-      const c = binCount[base + i];
-      if (c > 0) {
-        const o = 6 * (base + i);
-        leftCount += c;
-        if (binBox[o] < x0) x0 = binBox[o]; if (binBox[o + 1] < y0) y0 = binBox[o + 1]; if (binBox[o + 2] < z0) z0 = binBox[o + 2];
-        if (binBox[o + 3] > x1) x1 = binBox[o + 3]; if (binBox[o + 4] > y1) y1 = binBox[o + 4]; if (binBox[o + 5] > z1) z1 = binBox[o + 5];
+    // 'adaptive': when that axis's best plane is poor, one more pass bins the other two.
+    if (state.options.binAxes === 'adaptive' && bestCost - SAH_TRAVERSAL_COST >= POOR_SPLIT * leafCost) {
+      for (let a = 0; a < 3; a++) {
+        if (a === first || scale[a] === 0) continue;
+        resetBins(a, bins);
+        binOneAxis(state.boxes, start, end, step, a, centroid[a], last);
+        sweepAxis(a, bins, weight, nodeArea, count, centroid, node, trace);
       }
-      const right = rightCost[i + 1];
-      let cost = Infinity;
-      if (leftCount > 0 && right >= 0) {
-        cost = nodeArea > 0
-          ? SAH_TRAVERSAL_COST + SAH_INTERSECTION_COST * weight * (area(x0, y0, z0, x1, y1, z1) * leftCount + right) / nodeArea
-          : SAH_TRAVERSAL_COST + SAH_INTERSECTION_COST * count; // a point-sized node: every plane costs the same
-      }
-      costs?.push(cost);
-      if (cost < bestCost) { bestCost = cost; bestAxis = a; bestBin = i; }
-    }
-    if (costs) {
-      const planes = costs.map((_, i) => centroid[a] + (i + 1) / (2 * scale[a]));
-      trace?.({ step: 'bin-costs', node, axis: a, bins, costs, planes });
     }
   }
+
   const position = bestAxis >= 0 ? centroid[bestAxis] + (bestBin + 1) / (2 * scale[bestAxis]) : NaN;
   // Stop when no plane helps at all (every child as big as the node: identical boxes),
   // so the driver splits by count and the tree stays balanced.
@@ -154,6 +130,64 @@ export function splitBinned(
   state.axis = bestAxis;
   state.position = position;
   return mid;
+}
+
+/** Empties the first `bins` bins of axis a: no primitives, an empty box. */
+function resetBins(a: number, bins: number): void {
+  binCount.fill(0, a * MAX_BINS, a * MAX_BINS + bins);
+  for (let o = 6 * a * MAX_BINS, e = o + 6 * bins; o < e; o += 6) {
+    binBox[o] = binBox[o + 1] = binBox[o + 2] = Infinity;
+    binBox[o + 3] = binBox[o + 4] = binBox[o + 5] = -Infinity;
+  }
+}
+
+/**
+ * Sweeps the bins of axis a: SA * N of the right side from the right, then the
+ * cost of each plane from the left; a cheaper plane than the best so far
+ * becomes the best.
+ */
+function sweepAxis(
+  a: number, bins: number, weight: number, nodeArea: number, count: number, centroid: Float64Array,
+  node: number, trace?: Tracer<BvhBuildEvent>,
+): void {
+  const base = a * MAX_BINS, last = bins - 1;
+  let n = 0;
+  let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+  for (let i = last; i > 0; i--) {
+    const c = binCount[base + i];
+    if (c > 0) {
+      const o = 6 * (base + i);
+      n += c;
+      if (binBox[o] < x0) x0 = binBox[o]; if (binBox[o + 1] < y0) y0 = binBox[o + 1]; if (binBox[o + 2] < z0) z0 = binBox[o + 2];
+      if (binBox[o + 3] > x1) x1 = binBox[o + 3]; if (binBox[o + 4] > y1) y1 = binBox[o + 4]; if (binBox[o + 5] > z1) z1 = binBox[o + 5];
+    }
+    rightCost[i] = n > 0 ? area(x0, y0, z0, x1, y1, z1) * n : -1;
+  }
+  const costs: number[] | null = trace ? [] : null;
+  let leftCount = 0;
+  x0 = y0 = z0 = Infinity; x1 = y1 = z1 = -Infinity;
+  for (let i = 0; i < last; i++) {
+    const c = binCount[base + i];
+    if (c > 0) {
+      const o = 6 * (base + i);
+      leftCount += c;
+      if (binBox[o] < x0) x0 = binBox[o]; if (binBox[o + 1] < y0) y0 = binBox[o + 1]; if (binBox[o + 2] < z0) z0 = binBox[o + 2];
+      if (binBox[o + 3] > x1) x1 = binBox[o + 3]; if (binBox[o + 4] > y1) y1 = binBox[o + 4]; if (binBox[o + 5] > z1) z1 = binBox[o + 5];
+    }
+    const right = rightCost[i + 1];
+    let cost = Infinity;
+    if (leftCount > 0 && right >= 0) {
+      cost = nodeArea > 0
+        ? SAH_TRAVERSAL_COST + SAH_INTERSECTION_COST * weight * (area(x0, y0, z0, x1, y1, z1) * leftCount + right) / nodeArea
+        : SAH_TRAVERSAL_COST + SAH_INTERSECTION_COST * count; // a point-sized node: every plane costs the same
+    }
+    costs?.push(cost);
+    if (cost < bestCost) { bestCost = cost; bestAxis = a; bestBin = i; }
+  }
+  if (costs) {
+    const planes = costs.map((_, i) => centroid[a] + (i + 1) / (2 * scale[a]));
+    trace?.({ step: 'bin-costs', node, axis: a, bins, costs, planes });
+  }
 }
 
 /**

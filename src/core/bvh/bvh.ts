@@ -12,7 +12,7 @@
  * resolveOptions checks them against it):
  *   builder   'median' | 'binned' | 'sweep' | 'lbvh'   ['binned']
  *   bins      2..256, for 'binned'                     [16]
- *   binAxes   'all' | 'longest', for 'binned'          ['all']
+ *   binAxes   'all' | 'longest' | 'adaptive', 'binned' ['all']
  *   leafSize  1..16, at most this many triangles a leaf [4]
  *   precision 'float32' | 'float64' node bounds         ['float32']
  *   traversal 'stack' | 'skip'                          ['stack']
@@ -32,7 +32,7 @@
 import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
 import type { Tracer } from '../trace';
 import { validateMesh } from '../geometry/validate';
-import { triangleTestOf, type TriangleTest, type TriangleTestName } from '../geometry/triangle';
+import { intersectTriangle, triangleTestOf, type TriangleTest, type TriangleTestName } from '../geometry/triangle';
 import { FLOAT32_EXPONENT_LIMIT, largestMagnitude, requireRawRange } from '../geometry/range';
 import { resolveOptions } from '../options';
 import { buildBudget, buildNodes, buildOptionsOf, meshBoxes, type BvhBuildEvent, type BvhBuildOptions } from './build';
@@ -41,6 +41,7 @@ import { BVH_SCHEMA } from './schema';
 import { maxDepthOf, sahCost, isLeaf, type BvhNodes } from './layout';
 import { traverseStack } from './traverseStack';
 import { traverseSkip } from './traverseSkip';
+import { traverseStackFast } from './traverseFast';
 import { BYTES_PER_WIDE_NODE_F32, BYTES_PER_WIDE_NODE_F64, collapseToWide, traverseWide, type WideMeshData, type WideNodes } from './wide';
 
 export type BvhTraversal = 'stack' | 'skip';
@@ -81,6 +82,8 @@ export class BVH implements RayAccelerator, BvhMeshData {
   readonly wide: WideNodes | null;
   readonly options: Required<BvhOptions>;
   private readonly wideData: WideMeshData | null;
+  /** The default tree (width 2, stack walk, indexed triangles, watertight test): queries take traverseFast.ts. */
+  private readonly fastWalk: boolean;
   private readonly depth: number;
   private cachedSah = NaN;
 
@@ -129,17 +132,20 @@ export class BVH implements RayAccelerator, BvhMeshData {
       this.wide = null;
       this.wideData = null;
     }
+    this.fastWalk = width === 2 && traversal === 'stack' && this.triangleData === undefined && this.triangleTest === intersectTriangle;
   }
 
   /** The nearest hit; with `out`, written into it (no allocation a ray) and returned. */
   intersect(ray: Ray, out?: Hit): Hit | null {
     const c = this.queryCounters;
+    if (this.fastWalk) return traverseStackFast(this, ray, false, c, out);
     if (this.wideData !== null) return traverseWide(this.wideData, ray, false, undefined, c, out);
     return this.traversal === 'stack' ? traverseStack(this, ray, false, undefined, c, out) : traverseSkip(this, ray, false, undefined, c, out);
   }
 
   occluded(ray: Ray): boolean {
     const out = this.shadowHit, c = this.queryCounters;
+    if (this.fastWalk) return traverseStackFast(this, ray, true, c, out) !== null;
     if (this.wideData !== null) return traverseWide(this.wideData, ray, true, undefined, c, out) !== null;
     return (this.traversal === 'stack' ? traverseStack(this, ray, true, undefined, c, out) : traverseSkip(this, ray, true, undefined, c, out)) !== null;
   }

@@ -17,6 +17,7 @@ export {
 } from './layout';
 export { traverseStack as traverseBvhStack, BVH_STACK_STEPS, bvhStackSource, type BvhStackEvent, type TraversalCounters as BvhTraversalCounters } from './traverseStack';
 export { traverseSkip as traverseBvhSkip, BVH_SKIP_STEPS, bvhSkipSource, type BvhSkipEvent } from './traverseSkip';
+export { traverseStackFast as traverseBvhStackFast } from './traverseFast';
 export {
   buildSphereTree, traverseSphereTree, sphereEntry, sphereTreeTightness, SPHERE_STEPS as BVH_SPHERE_STEPS, sphereTreeSource,
   type SphereTree, type SphereEvent as BvhSphereEvent,

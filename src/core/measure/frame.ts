@@ -63,18 +63,19 @@ export function traceTile(acc: RayAccelerator, reference: ExactReference, mesh: 
     if (found) {
       // Lambert with the face normal (two-sided), a shadow ray to the light, and a little ambient.
       const a = 3 * ix[3 * hit.triangle], bb = 3 * ix[3 * hit.triangle + 1], c = 3 * ix[3 * hit.triangle + 2];
-      const e1 = [p[bb] - p[a], p[bb + 1] - p[a + 1], p[bb + 2] - p[a + 2]];
-      const e2 = [p[c] - p[a], p[c + 1] - p[a + 1], p[c + 2] - p[a + 2]];
-      const nx = e1[1] * e2[2] - e1[2] * e2[1], ny = e1[2] * e2[0] - e1[0] * e2[2], nz = e1[0] * e2[1] - e1[1] * e2[0];
-      const point = [0, 1, 2].map((k) => ray.origin[k] + hit.t * ray.direction[k]);
-      const l = [req.light[0] - point[0], req.light[1] - point[1], req.light[2] - point[2]];
-      const nl = Math.hypot(nx, ny, nz) * Math.hypot(l[0], l[1], l[2]);
-      const lambert = nl > 0 ? Math.abs(nx * l[0] + ny * l[1] + nz * l[2]) / nl : 0;
-      shadowRay.origin[0] = point[0]; shadowRay.origin[1] = point[1]; shadowRay.origin[2] = point[2];
-      shadowRay.direction[0] = l[0]; shadowRay.direction[1] = l[1]; shadowRay.direction[2] = l[2];
+      const e1x = p[bb] - p[a], e1y = p[bb + 1] - p[a + 1], e1z = p[bb + 2] - p[a + 2];
+      const e2x = p[c] - p[a], e2y = p[c + 1] - p[a + 1], e2z = p[c + 2] - p[a + 2];
+      const nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+      // Scalars, not four small arrays a pixel: garbage wakes V8's collector threads, which take a core from the other workers.
+      const px = ray.origin[0] + hit.t * ray.direction[0], py = ray.origin[1] + hit.t * ray.direction[1], pz = ray.origin[2] + hit.t * ray.direction[2];
+      const lx = req.light[0] - px, ly = req.light[1] - py, lz = req.light[2] - pz;
+      const nl = Math.hypot(nx, ny, nz) * Math.hypot(lx, ly, lz);
+      const lambert = nl > 0 ? Math.abs(nx * lx + ny * ly + nz * lz) / nl : 0;
+      shadowRay.origin[0] = px; shadowRay.origin[1] = py; shadowRay.origin[2] = pz;
+      shadowRay.direction[0] = lx; shadowRay.direction[1] = ly; shadowRay.direction[2] = lz;
       shadowRay.tMin = SHADOW_T_MIN; shadowRay.tMax = 1 - SHADOW_T_MIN;
       let lit = lambert;
-      if (lit > 0 && Number.isFinite(l[0] + l[1] + l[2]) && (l[0] !== 0 || l[1] !== 0 || l[2] !== 0)) {
+      if (lit > 0 && Number.isFinite(lx + ly + lz) && (lx !== 0 || ly !== 0 || lz !== 0)) {
         const blocked = acc.occluded(shadowRay);
         if (blocked) lit = 0;
         if (error === PIXEL_SAME && exact && blocked !== reference.occluded(shadowRay)) error = PIXEL_SHADOW;

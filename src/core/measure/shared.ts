@@ -17,8 +17,9 @@ import { BVH_SCHEMA } from '../bvh/schema';
 import { viewNodes, type BvhNodes, type BvhPrecision } from '../bvh/layout';
 import { traverseStack } from '../bvh/traverseStack';
 import { traverseSkip } from '../bvh/traverseSkip';
+import { traverseStackFast } from '../bvh/traverseFast';
 import { RangeSafeAccelerator } from '../rangeSafe';
-import { triangleTestOf, type TriangleTest, type TriangleTestName } from '../geometry/triangle';
+import { intersectTriangle, triangleTestOf, type TriangleTest, type TriangleTestName } from '../geometry/triangle';
 
 /** Makes the memory a shared copy lives in: a SharedArrayBuffer where the page may share, an ArrayBuffer elsewhere. */
 export type Allocate = (bytes: number) => ArrayBufferLike;
@@ -104,7 +105,8 @@ export function packBvh(bvh: BVH, allocate: Allocate): SharedBvhData {
 }
 
 /**
- * A BVH that another thread built: the same traversals (traverseStack,
+ * A BVH that another thread built: the same walks as BVH.intersect
+ * (traverseStackFast for the default tree, else traverseStack or
  * traverseSkip) over the shared arrays, so its answers are the builder's,
  * bit for bit. It counts its own work, as every accelerator does.
  */
@@ -115,6 +117,8 @@ export class SharedBvh implements RayAccelerator, BvhMeshData {
   readonly stack: Uint32Array;
   readonly triangleTest: TriangleTest;
   private readonly traversal: 'stack' | 'skip';
+  /** The stack walk with the watertight test: traverseFast.ts, as BVH.intersect runs it. */
+  private readonly fastWalk: boolean;
   private readonly built: StructureStats;
   private readonly shadowHit: Hit = { t: 0, triangle: -1, u: 0, v: 0 };
   private readonly queryCounters: QueryCounters = { nodesVisited: 0, boxesTested: 0, trianglesTested: 0 };
@@ -128,16 +132,19 @@ export class SharedBvh implements RayAccelerator, BvhMeshData {
     this.stack = new Uint32Array(data.depth + 2);
     this.triangleTest = triangleTestOf(data.triangleTest);
     this.traversal = data.traversal;
+    this.fastWalk = this.traversal === 'stack' && this.triangleTest === intersectTriangle;
     this.built = data.stats;
   }
 
   intersect(ray: Ray, out?: Hit): Hit | null {
     const c = this.queryCounters;
+    if (this.fastWalk) return traverseStackFast(this, ray, false, c, out);
     return this.traversal === 'stack' ? traverseStack(this, ray, false, undefined, c, out) : traverseSkip(this, ray, false, undefined, c, out);
   }
 
   occluded(ray: Ray): boolean {
     const out = this.shadowHit, c = this.queryCounters;
+    if (this.fastWalk) return traverseStackFast(this, ray, true, c, out) !== null;
     return (this.traversal === 'stack' ? traverseStack(this, ray, true, undefined, c, out) : traverseSkip(this, ray, true, undefined, c, out)) !== null;
   }
 

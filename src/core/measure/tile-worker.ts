@@ -8,8 +8,11 @@
  * plain BVH, packs its arrays for the others (shared.ts); asked to `adopt`,
  * it takes such a packed tree instead of building. Then it traces tiles: a
  * band of rows, either first hits only (`hits`: the frame tracer) or the
- * lab's three pictures (`lab`: traceTile). Messages are handled one at a
- * time, in order, so a tile never runs while the scene changes under it.
+ * lab's three pictures (`lab`: traceTile). With shared memory a whole frame
+ * of first hits is one message (`frame`): every worker takes the next band
+ * from one shared counter (Atomics.add) until none is left, so no band waits
+ * for a message to come back. Messages are handled one at a time, in order,
+ * so a tile never runs while the scene changes under it.
  */
 import type { RayAccelerator, TriangleMesh, Vec3 } from '../types';
 import type { Camera } from './rays';
@@ -27,6 +30,11 @@ export type ToTileWorker =
   | { type: 'adopt'; config: LabConfig; tree: SharedBvhData }
   /** First hits of rows y0 .. y1 - 1; with `triangle` and `t` (shared, the whole image) written in place. */
   | ({ type: 'hits'; triangle?: Int32Array; t?: Float64Array } & TileBand)
+  /**
+   * A frame of first hits in shared memory: bands of `rowsPerTile` rows, band b = rows b * rowsPerTile ..;
+   * the worker claims the next band with Atomics.add(next, 0, 1) until the count reaches the last band.
+   */
+  | ({ type: 'frame'; triangle: Int32Array; t: Float64Array; next: Int32Array; rowsPerTile: number } & Omit<TileBand, 'y0' | 'y1'>)
   | ({ type: 'lab'; light: Vec3 } & TileBand);
 
 export type FromTileWorker =
@@ -34,6 +42,8 @@ export type FromTileWorker =
   | { type: 'built'; ms: number; tree: SharedBvhData | null }
   /** `ms`: the worker's own clock around traceHits alone. `triangle`/`t`: the band, when it was not written in place. */
   | { type: 'hits'; y0: number; y1: number; ms: number; hits: number; triangle: Int32Array | null; t: Float64Array | null }
+  /** `ms`: the worker's own clock around its traceHits calls; `bands`: how many it claimed. */
+  | { type: 'frame'; ms: number; hits: number; bands: number }
   | { type: 'lab'; tile: Tile }
   | { type: 'error'; message: string };
 
@@ -96,6 +106,23 @@ export function tileWorker(post: PostFromTileWorker): (message: ToTileWorker) =>
         const ms = performance.now() - start;
         if (inPlace) post({ type: 'hits', y0: m.y0, y1: m.y1, ms, hits, triangle: null, t: null }, []);
         else post({ type: 'hits', y0: m.y0, y1: m.y1, ms, hits, triangle, t }, [triangle.buffer as ArrayBuffer, t.buffer as ArrayBuffer]);
+        return;
+      }
+      case 'frame': {
+        const acc = accelerator(m.config);
+        const bandCount = Math.ceil(m.height / m.rowsPerTile);
+        let hits = 0, bands = 0, ms = 0;
+        for (;;) {
+          // Work stealing: the next band nobody has taken (the pool sets the counter past the end to cancel).
+          const band = Atomics.add(m.next, 0, 1);
+          if (band >= bandCount) break;
+          const y0 = band * m.rowsPerTile, y1 = Math.min(m.height, y0 + m.rowsPerTile);
+          const start = performance.now();
+          hits += traceHits(acc, m.camera, m.width, m.height, y0, y1, m.triangle, m.t, y0 * m.width);
+          ms += performance.now() - start;
+          bands++;
+        }
+        post({ type: 'frame', ms, hits, bands }, []);
         return;
       }
       case 'lab': {

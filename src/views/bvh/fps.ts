@@ -19,7 +19,7 @@ import { mraysOf, spread, timeOnce, timeRunsAsync, type Timing } from '../../cor
 import type { LabConfig } from '../../core/measure/configs';
 import { torusKnot } from '../../scenes/meshes';
 import { el } from '../base/dom';
-import { lang, t } from '../base/i18n';
+import { formatNumber as num, t } from '../base/i18n';
 import { TilePool, reportedCores, type HitFrame } from '../kit/tile-pool';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 
@@ -45,8 +45,6 @@ const CONFIG: LabConfig = { structure: 'bvh', options: {} };
 /** The camera moves closer until at least this share of the rays hit (an honest ray set: not mostly background). */
 const HIT_SHARE = 1 / 3;
 
-const num = (x: number, digits = 1) => x.toLocaleString(lang() === 'ru' ? 'ru-RU' : 'en-US', { minimumFractionDigits: digits, maximumFractionDigits: digits });
-
 class BvhFpsWidget implements Widget {
   readonly element: HTMLElement;
   private readonly canvas: HTMLCanvasElement;
@@ -64,8 +62,8 @@ class BvhFpsWidget implements Widget {
     this.button.addEventListener('click', () => { void this.run(); });
     const cores = reportedCores(), workers = this.pool.size;
     this.result.textContent = t(
-      `Press Trace: builds a BVH over a ${v.triangles.toLocaleString('en-US')}-triangle torus knot, then traces ${v.frames} frame(s) of ${v.width}x${v.height} primary rays with one worker, and as many with ${workers} workers (this browser reports ${cores} cores).`,
-      `Нажмите «Трассировать»: строится BVH над узлом-тором из ${v.triangles.toLocaleString('ru-RU')} треугольников, затем трассируется кадров: ${v.frames}, по ${v.width}x${v.height} первичных лучей одним потоком-исполнителем и столько же — ${workers} (браузер сообщает ядер: ${cores}).`);
+      `Press Trace: builds a BVH over a ${num(v.triangles)}-triangle torus knot, then traces ${v.frames} frame(s) of ${v.width}x${v.height} primary rays with one worker, and as many with ${workers} workers (this browser reports ${cores} cores).`,
+      `Нажмите «Трассировать»: строится BVH над узлом-тором из ${num(v.triangles)} треугольников, затем трассируется кадров: ${v.frames}, по ${v.width}x${v.height} первичных лучей одним потоком-исполнителем и столько же — ${workers} (браузер сообщает ядер: ${cores}).`);
     this.memory.textContent = this.pool.shared
       ? t('Shared memory: the page is cross-origin isolated, so every worker reads the same mesh and the same tree (SharedArrayBuffer), built once.',
         'Общая память: страница изолирована (cross-origin isolated), поэтому все потоки читают одну и ту же сетку и одно дерево (SharedArrayBuffer), построенное один раз.')
@@ -80,7 +78,7 @@ class BvhFpsWidget implements Widget {
     const lecture = el('table', { class: 'data-table fps-table' },
       el('thead', {}, el('tr', {}, el('th', {}, ''), el('th', {}, t('resolution', 'разрешение')), el('th', {}, 'fps'), el('th', {}, t('M rays/s', 'млн лучей/с')), el('th', {}, t('speed-up', 'ускорение')))),
       el('tbody', {},
-        el('tr', {}, el('th', {}, t('"Virtual Ray", Pentium 4 2.4 GHz, one core (the lecture)', '«Virtual Ray», Pentium 4 2,4 ГГц, одно ядро (лекция)')), el('td', {}, '1024x768'), el('td', {}, '20'), el('td', {}, (1024 * 768 * 20 / 1e6).toFixed(1)), el('td', {}, '')),
+        el('tr', {}, el('th', {}, t('"Virtual Ray", Pentium 4 2.4 GHz, one core (the lecture)', '«Virtual Ray», Pentium 4 2,4 ГГц, одно ядро (лекция)')), el('td', {}, '1024x768'), el('td', {}, '20'), el('td', {}, num(1024 * 768 * 20 / 1e6, 1)), el('td', {}, '')),
         this.rows.one, this.rows.all));
     this.element = el('div', { class: 'widget bvh-fps', 'data-widget': 'bvh-fps' },
       el('div', { class: 'operand-row' }, this.button), this.result, this.memory, lecture, this.canvas);
@@ -159,29 +157,43 @@ class BvhFpsWidget implements Widget {
   }
 
   private report(one: Timing, all: Timing, rays: number, triangles: number, buildMs: number, sharedTree: boolean, hitShare: number, shadeMs: number): void {
-    const fill = (row: HTMLTableRowElement, timing: Timing, speedUp: number) => {
-      const mrays = mraysOf(rays, timing).median;
-      row.children[2].textContent = (1000 / timing.median).toFixed(1);
-      row.children[3].textContent = mrays.toFixed(2);
-      row.children[4].textContent = `${speedUp.toFixed(2)}×`;
-    };
     const speedUp = one.median / all.median;
-    fill(this.rows.one, one, 1);
-    fill(this.rows.all, all, speedUp);
+    const fill = (row: HTMLTableRowElement, cells: string[]) => cells.forEach((text, i) => { row.children[2 + i].textContent = text; });
+    fill(this.rows.one, fpsCells(rays, one, 1));
+    fill(this.rows.all, fpsCells(rays, all, speedUp));
     this.rows.all.dataset.speedUp = speedUp.toFixed(3);
-    const workers = this.pool.size, cores = reportedCores(), started = this.pool.started;
-    const allMrays = mraysOf(rays, all).median;
-    const at1024 = (allMrays * 1e6) / (1024 * 768);
-    this.result.textContent = t(
-      `BVH built once in ${buildMs.toFixed(0)} ms (in a worker) over ${triangles.toLocaleString('en-US')} triangles${!sharedTree ? '' : this.pool.shared ? ', shared by every worker' : ', copied to every worker'}; ${(100 * hitShare).toFixed(0)}% of the rays hit. `
-        + `Tracing only (first hits), median of ${all.runs} frame(s): one worker ${one.median.toFixed(0)} ms a frame (spread ${(100 * spread(one)).toFixed(0)}%), `
-        + `${workers} workers ${all.median.toFixed(0)} ms (spread ${(100 * spread(all)).toFixed(0)}%): ${(1000 / all.median).toFixed(1)} fps, ${allMrays.toFixed(2)} M rays/s, ${speedUp.toFixed(2)}× one worker. `
-        + `Cores reported by the browser: ${cores}; workers started: ${started}. Shading the picture on the page took ${shadeMs.toFixed(1)} ms more, not counted above. At 1024x768 this rate would give ${at1024.toFixed(1)} fps.`,
-      `BVH построен один раз за ${buildMs.toFixed(0)} мс (в потоке-исполнителе) над ${triangles.toLocaleString('ru-RU')} треугольниками${!sharedTree ? '' : this.pool.shared ? ', общий для всех потоков' : ', скопирован в каждый поток'}; попадает ${(100 * hitShare).toFixed(0)}% лучей. `
-        + `Только трассировка (первые попадания), медиана по кадрам (${all.runs}): один поток — ${one.median.toFixed(0)} мс на кадр (разброс ${(100 * spread(one)).toFixed(0)}%), `
-        + `потоков ${workers} — ${all.median.toFixed(0)} мс (разброс ${(100 * spread(all)).toFixed(0)}%): ${num(1000 / all.median)} fps, ${num(allMrays, 2)} M rays/s (млн лучей/с); ускорение относительно одного потока: ${num(speedUp, 2)}×. `
-        + `Ядер по данным браузера: ${cores}; запущено потоков: ${started}. Закраска изображения на странице заняла ещё ${num(shadeMs)} мс, выше она не учтена. При 1024x768 такая скорость дала бы ${num(at1024)} кадров/с.`);
+    const sharing = !sharedTree ? 'none' : this.pool.shared ? 'shared' : 'copied';
+    this.result.textContent = fpsSummary({ one, all, rays, triangles, buildMs, sharing, hitShare, shadeMs, workers: this.pool.size, cores: reportedCores(), started: this.pool.started });
   }
+}
+
+/** A row of the table: fps, M rays/s and the speed-up, as a reader of the interface language writes numbers (RU: 12,5). */
+export function fpsCells(rays: number, timing: Timing, speedUp: number): string[] {
+  return [num(1000 / timing.median, 1), num(mraysOf(rays, timing).median, 2), `${num(speedUp, 2)}×`];
+}
+
+export interface FpsRun {
+  one: Timing; all: Timing; rays: number; triangles: number; buildMs: number;
+  /** How the tree reached the workers: built once and shared, built once and copied, or built by each. */
+  sharing: 'shared' | 'copied' | 'none';
+  hitShare: number; shadeMs: number; workers: number; cores: number; started: number;
+}
+
+/** What the widget says after a run, in the interface language (numbers with its decimal mark). */
+export function fpsSummary(r: FpsRun): string {
+  const { one, all, rays, triangles, buildMs, sharing, hitShare, shadeMs, workers, cores, started } = r;
+  const speedUp = one.median / all.median;
+  const allMrays = mraysOf(rays, all).median;
+  const at1024 = (allMrays * 1e6) / (1024 * 768);
+  return t(
+    `BVH built once in ${num(buildMs)} ms (in a worker) over ${num(triangles)} triangles${sharing === 'none' ? '' : sharing === 'shared' ? ', shared by every worker' : ', copied to every worker'}; ${num(100 * hitShare)}% of the rays hit. `
+      + `Tracing only (first hits), median of ${all.runs} frame(s): one worker ${num(one.median)} ms a frame (spread ${num(100 * spread(one))}%), `
+      + `${workers} workers ${num(all.median)} ms (spread ${num(100 * spread(all))}%): ${num(1000 / all.median, 1)} fps, ${num(allMrays, 2)} M rays/s, ${num(speedUp, 2)}× one worker. `
+      + `Cores reported by the browser: ${cores}; workers started: ${started}. Shading the picture on the page took ${num(shadeMs, 1)} ms more, not counted above. At 1024x768 this rate would give ${num(at1024, 1)} fps.`,
+    `BVH построен один раз за ${num(buildMs)} мс (в потоке-исполнителе) над ${num(triangles)} треугольниками${sharing === 'none' ? '' : sharing === 'shared' ? ', общий для всех потоков' : ', скопирован в каждый поток'}; попадает ${num(100 * hitShare)}% лучей. `
+      + `Только трассировка (первые попадания), медиана по кадрам (${all.runs}): один поток — ${num(one.median)} мс на кадр (разброс ${num(100 * spread(one))}%), `
+      + `потоков ${workers} — ${num(all.median)} мс (разброс ${num(100 * spread(all))}%): ${num(1000 / all.median, 1)} fps, ${num(allMrays, 2)} M rays/s (млн лучей/с); ускорение относительно одного потока: ${num(speedUp, 2)}×. `
+      + `Ядер по данным браузера: ${cores}; запущено потоков: ${started}. Закраска изображения на странице заняла ещё ${num(shadeMs, 1)} мс, выше она не учтена. При 1024x768 такая скорость дала бы ${num(at1024, 1)} кадров/с.`);
 }
 
 function nextFrame(): Promise<void> {

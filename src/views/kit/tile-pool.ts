@@ -12,7 +12,10 @@
  * the tree, and sends its tiles back. `shared` says which, so a page can say so.
  *
  * Each worker takes the next band of rows as soon as it is free, so a slow
- * band does not hold the others up.
+ * band does not hold the others up. With shared memory a frame of first hits
+ * is one message a worker, and the workers claim the bands themselves from a
+ * shared counter (Atomics.add: work stealing, no round trip through the
+ * page a band); with copies the page hands out the bands one message each.
  */
 import type { TriangleMesh, Vec3 } from '../../core/types';
 import type { Camera } from '../../core/measure/rays';
@@ -110,6 +113,8 @@ export class TilePool {
   private scene: { key: string; mesh: TriangleMesh } | null = null;
   private readonly prepared = new Map<string, Promise<Prepared>>();
   private generation = 0;
+  /** The band counter of the shared frame in progress: cancel() moves it past the last band, so the workers stop claiming. */
+  private claiming: { next: Int32Array; bandCount: number } | null = null;
 
   constructor(options: TilePoolOptions = {}) {
     this.size = Math.max(1, Math.min(8, Math.floor(options.size ?? reportedCores())));
@@ -188,8 +193,9 @@ export class TilePool {
    * default): the same image whatever the count, bit for bit. Null when a
    * newer frame or cancel() stopped it.
    */
-  async traceHits(config: LabConfig, camera: Camera, width: number, height: number, { workers = this.size, rowsPerTile = 16 } = {}): Promise<HitFrame | null> {
-    const generation = ++this.generation;
+  async traceHits(config: LabConfig, camera: Camera, width: number, height: number, { workers = this.size, rowsPerTile = 8 } = {}): Promise<HitFrame | null> {
+    this.cancel(); // a newer frame stops the one in progress
+    const generation = this.generation;
     await this.prepare(config);
     if (generation !== this.generation) return null;
     const count = width * height;
@@ -199,9 +205,26 @@ export class TilePool {
     const used = Math.max(1, Math.min(workers, this.size));
     const workerMs = new Array<number>(used).fill(0), bands = new Array<number>(used).fill(0);
     let hits = 0;
+    if (this.shared) {
+      const chosen = this.pool().slice(0, used);
+      for (const w of chosen) this.sendScene(w);
+      const next = new Int32Array(new SharedArrayBuffer(4));
+      const claiming = { next, bandCount: Math.ceil(height / rowsPerTile) };
+      this.claiming = claiming;
+      const start = performance.now();
+      const answers = await Promise.all(chosen.map((w) => w.request({ type: 'frame', config, camera, width, height, rowsPerTile, triangle, t, next })));
+      const wallMs = performance.now() - start;
+      if (this.claiming === claiming) this.claiming = null;
+      if (generation !== this.generation) return null;
+      answers.forEach((m, index) => {
+        if (m.type !== 'frame') return;
+        workerMs[index] = m.ms; bands[index] = m.bands; hits += m.hits;
+      });
+      return { width, height, triangle, t, hits, wallMs, workerMs, bands };
+    }
     const start = performance.now();
     const complete = await this.bands(generation, used, height, rowsPerTile, async (w, index, y0, y1) => {
-      const m = await w.request({ type: 'hits', config, camera, width, height, y0, y1, ...(this.shared ? { triangle, t } : {}) });
+      const m = await w.request({ type: 'hits', config, camera, width, height, y0, y1 });
       if (m.type !== 'hits') return;
       if (m.triangle && m.t) { triangle.set(m.triangle, y0 * width); t.set(m.t, y0 * width); }
       workerMs[index] += m.ms;
@@ -215,7 +238,8 @@ export class TilePool {
   /** The lab's three pictures of a frame in bands (traceTile); tiles arrive in any order. False when stopped on the way. */
   async traceLab(config: LabConfig, camera: Camera, width: number, height: number, light: Vec3,
     onTile: (tile: Tile, done: number, total: number) => void, rowsPerTile = 8, workers = this.size): Promise<boolean> {
-    const generation = ++this.generation;
+    this.cancel(); // a newer frame stops the one in progress
+    const generation = this.generation;
     await this.prepare(config);
     if (generation !== this.generation) return false;
     const total = Math.ceil(height / rowsPerTile);
@@ -229,6 +253,8 @@ export class TilePool {
   /** Forgets the frame in progress: its remaining bands are not sent, those under way are dropped. */
   cancel(): void {
     this.generation++;
+    if (this.claiming) Atomics.store(this.claiming.next, 0, this.claiming.bandCount);
+    this.claiming = null;
   }
 
   /** Stops every worker now; the next frame starts fresh ones. */

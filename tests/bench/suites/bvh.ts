@@ -272,6 +272,8 @@ export const bvhSuite: BenchSuite = {
   description: 'BVH (binned SAH, ordered stack) vs three-mesh-bvh 0.9.17 (SAH, raycastFirst): first-hit Mrays/s, build time, SAH cost',
   run(ctx) {
     const quick = ctx.quick;
+    // BVH_BENCH=build: the build rows and the trade table only (no ray-set race, no builder x traversal tables).
+    const buildOnly = process.env.BVH_BENCH === 'build';
     const scenes: Scene[] = quick
       ? [{ name: 'TorusKnot 20k', mesh: torusKnot(20_000) }, { name: 'soup 20k', mesh: randomSoup(20_000) }]
       : [
@@ -330,6 +332,7 @@ export const bvhSuite: BenchSuite = {
       buildRatios.push(theirsMs / firstMs);
       rebuildRatios.push(theirsMs / oursMs);
       build.rows.push([scene.name, firstMs, oursMs, theirsMs, `${(theirsMs / firstMs).toFixed(2)}x`, `${(theirsMs / oursMs).toFixed(2)}x`, stats.sahCost, theirCost, stats.nodes, theirNodes, stats.bytes]);
+      if (buildOnly) continue;
 
       const bounds = meshBounds(scene.mesh);
       const variants = [
@@ -357,7 +360,7 @@ export const bvhSuite: BenchSuite = {
     versus.notes!.push('primary: a pinhole camera moved closer (measure/rays.ts fitCamera) until at least a third of the rays hit; shadow: from each primary hit towards the light (ours: occluded(), any hit; theirs: raycastFirst up to the light, it has no any-hit query); random: from uniform points inside the box, uniform directions');
     versus.notes!.push('hit rate: ours, width 2. Hit counts differ only where the triangle tests disagree on edge-grazing rays (ours is watertight, Woop et al. 2013; precomputed and theirs are not)');
     versus.notes!.push('w2 / w4: options.width; pre: options.triangles \'precomputed\' (Baldwin & Weber 2016, 96 bytes a triangle)');
-    build.notes!.push(`SAH build speed ratio theirs/ours: min ${min(buildRatios)}x for a first build, ${min(rebuildRatios)}x for a rebuild (goal: 3x, with an SAH cost no worse)`);
+    build.notes!.push(`SAH build speed ratio theirs/ours: min ${min(buildRatios)}x for a first build, ${min(rebuildRatios)}x for a rebuild (goal: 1.5x, issue 16, with an SAH cost no worse)`);
     build.notes!.push('ours: binned SAH, 16 bins (fewer on small nodes), leaves of at most 4; theirs: strategy SAH (8 bins), targetLeafSize 10 (its default). Our build time includes validating the mesh (theirs does not validate).');
     versus.notes!.push('all run the same rays alternately in chunks of 10k after a warm-up on every 5000th ray; Mrays/s = rays / summed time');
 
@@ -391,7 +394,7 @@ export const bvhSuite: BenchSuite = {
       trade.rows.push(['three-mesh-bvh SAH, leaves <= 10', theirsMs, theirsMs, theirSahCost(their), theirNodes, theirPrimary, theirRandom, '1.00x', '1.00x', '1.00x']);
       // The binned builder's knobs, then LBVH (no SAH at all): the fastest build there is, and its price in tree quality.
       const configs: [string, BvhOptions][] = [];
-      for (const binAxes of ['all', 'longest'] as const) {
+      for (const binAxes of ['all', 'adaptive', 'longest'] as const) {
         for (const leafSize of [4, 8]) configs.push([`ours, binAxes ${binAxes}, leaves <= ${leafSize}`, { builder: 'binned', bins: 16, binAxes, leafSize }]);
       }
       for (const leafSize of [4, 8]) configs.push([`ours, LBVH (Morton order, no SAH), leaves <= ${leafSize}`, { builder: 'lbvh', leafSize }]);
@@ -412,6 +415,7 @@ export const bvhSuite: BenchSuite = {
       }
     }
 
+    if (buildOnly) return [build, trade];
     // Our builders and traversals side by side, on the first scene.
     const scene = scenes[0];
     const rays = primaryRays(meshBounds(scene.mesh), quick ? 160 : 500, quick ? 160 : 500);

@@ -21,6 +21,7 @@ import { traceHits } from '../../../src/core/measure/frame';
 import { meshBounds } from '../../../src/core/geometry/mesh';
 import { BVH } from '../../../src/core/bvh';
 import { labScene } from '../../../src/views/lab/scenes';
+import { coreCheck } from '../core-check';
 
 const PRESETS = ['all', 'triangle-test', 'on-demand'];
 
@@ -72,7 +73,7 @@ async function frameTable(ctx: BenchContext, scene: string, camera: Camera, ligh
       ],
       notes: [
         `${cores} cores on this machine (os.cpus()). Median of ${runs} frames after a warm-up frame (fastest-slowest in brackets), by the page's clock: from the first band sent to the last one back.`,
-        `The mesh and the BVH in shared memory: built once in ${formatNumber(buildMs)} ms in one thread${sharedTree ? ', the others read the same bytes' : ''}. First hits: one primary ray a pixel, nothing else; lab pictures: a primary ray, a shadow ray and the exact reference a pixel.`,
+        `The mesh and the BVH in shared memory: built once in ${formatNumber(buildMs)} ms in one thread${sharedTree ? ', the others read the same bytes' : ''}. First hits: one primary ray a pixel, nothing else, in bands of 8 rows that the workers claim from a shared Atomics counter; lab pictures: a primary ray, a shadow ray and the exact reference a pixel, in bands of 8 rows handed out by the page.`,
         'The speed-up is bounded by the cores the machine gives this process: other work on the machine shows here.',
       ],
     };
@@ -95,7 +96,19 @@ export const framesSuite: BenchSuite = {
     const probe = new BVH(mesh);
     const triangle = new Int32Array(48 * 36), t = new Float64Array(48 * 36);
     const { camera } = fitCamera(bounds, (c) => traceHits(probe, c, 48, 36, 0, 36, triangle, t) / (48 * 36));
-    return [await frameTable(ctx, scene, camera, defaultLight(bounds))];
+    const frames = await frameTable(ctx, scene, camera, defaultLight(bounds));
+    ctx.log('core check: three loops, one thread alone and two at once');
+    const check = await coreCheck(ctx.quick ? 1 : 3);
+    const cores: BenchTable = {
+      title: 'Do two threads get two cores? Three loops without tracing, one worker thread alone and two at once (each its own clock)',
+      columns: ['loop', 'one thread ms', 'two at once: slower thread ms', 'two threads / one (1 = two cores\' worth)'],
+      rows: check.map((c) => [c.loop, c.aloneMs, c.togetherMs, c.togetherMs / c.aloneMs]),
+      notes: [
+        'chain: one dependent multiply-add (latency-bound); independent: eight independent integer chains (throughput-bound); branchy: unpredictable branches over a table, as a traversal has. Best of the runs.',
+        'A ratio near 1 for chain but near 2 for the other two means the two "cores" share one core\'s execution units (hyperthreads), which no tracer can get past; near 2 for all three means other work on the machine.',
+      ],
+    };
+    return [frames, cores];
   },
 };
 

@@ -10,7 +10,7 @@ import type { Ray, TriangleMesh } from '../../../src/core/types';
 import { BVH } from '../../../src/core/bvh/bvh';
 import { BVH_BUILD_STEPS, bvhBuildSource, type BvhBuildEvent, type BvhBuilder } from '../../../src/core/bvh/build';
 import { BVH_MEDIAN_STEPS, bvhMedianSource } from '../../../src/core/bvh/buildMedian';
-import { BVH_BINNED_STEPS, bvhBinnedSource } from '../../../src/core/bvh/buildBinned';
+import { BVH_BINNED_STEPS, POOR_SPLIT, bvhBinnedSource } from '../../../src/core/bvh/buildBinned';
 import { BVH_SWEEP_STEPS, bvhSweepSource } from '../../../src/core/bvh/buildSweep';
 import { BVH_LBVH_STEPS, bvhLbvhSource } from '../../../src/core/bvh/buildLbvh';
 import { BVH_STACK_STEPS, bvhStackSource, traverseStack, type BvhStackEvent } from '../../../src/core/bvh/traverseStack';
@@ -219,6 +219,37 @@ describe('builds', () => {
     expect((costs[0] as { costs: number[] }).costs).toHaveLength(3);
     const best = events.find((e) => e.step === 'bin-best');
     expect(best).toMatchObject({ node: 0, axis: 0 });
+  });
+
+  it("binAxes 'adaptive' bins the other axes only where the longest axis's best plane is poor", () => {
+    // Eight triangles in two rows (y = 0 and y = 3), centres 1.5 apart along x; each spans `half` either side of its centre.
+    const rows = (half: number): TriangleMesh => {
+      const positions: number[] = [];
+      for (let i = 0; i < 8; i++) {
+        const c = 1.5 * i, y = 3 * (i % 2);
+        positions.push(c - half, y, 0, c + half, y, 0, c, y, 1);
+      }
+      return { positions: new Float64Array(positions), indices: Uint32Array.from({ length: 24 }, (_, i) => i) };
+    };
+    const rootAxes = (mesh: TriangleMesh, binAxes: 'longest' | 'adaptive') => {
+      const { events } = record<BvhBuildEvent, BVH>((trace) => new BVH(mesh, { builder: 'binned', binAxes, leafSize: 1 }, trace));
+      const root = events.filter((e) => 'node' in e && e.node === 0);
+      return {
+        binned: root.filter((e) => e.step === 'bin-costs').map((e) => (e as { axis: number }).axis),
+        best: (root.find((e) => e.step === 'bin-best') as { axis: number; cost: number; leafCost: number }),
+      };
+    };
+    // Short triangles: splitting x (the longest centroid extent) halves the box, a good plane: x only.
+    const short = rootAxes(rows(0.2), 'adaptive');
+    expect(short.binned).toEqual([0]);
+    expect(short.best.cost - 1).toBeLessThan(POOR_SPLIT * short.best.leafCost);
+    // Triangles 40 long: both halves along x are nearly the whole box, a poor plane; y (z is flat) is binned as
+    // well and wins: the rows apart.
+    const long = rootAxes(rows(20), 'adaptive');
+    expect(long.binned).toEqual([0, 1]);
+    expect(long.best.axis).toBe(1);
+    // 'longest' never looks at y.
+    expect(rootAxes(rows(20), 'longest')).toMatchObject({ binned: [0], best: { axis: 0 } });
   });
 
   it('LBVH sorts by Morton code and splits at the highest differing bit', () => {

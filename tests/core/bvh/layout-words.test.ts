@@ -1,8 +1,9 @@
 /**
  * One source for the leaf word: layout.ts's word helpers decode what its
- * writers encode, and the one walk that keeps the arithmetic in place
- * (sphereTree.ts, for V8's inlining budget) computes the same as the helpers,
- * read from its source so that the two cannot drift apart.
+ * writers encode, and the two walks that keep the arithmetic in place
+ * (sphereTree.ts, for V8's inlining budget, and traverseFast.ts, the hot path)
+ * compute the same as the helpers, read from their sources so that they cannot
+ * drift apart.
  */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
@@ -39,8 +40,8 @@ describe('the flagAndData word, decoded through layout.ts', () => {
     expect(sampleWords()).toHaveLength(2000);
   });
 
-  it("sphereTree.ts's in-place decoding is the helpers' arithmetic", () => {
-    const source = readFileSync('src/core/bvh/sphereTree.ts', 'utf8');
+  it.each(['sphereTree.ts', 'traverseFast.ts'])("%s's in-place decoding is the helpers' arithmetic", (file) => {
+    const source = readFileSync(`src/core/bvh/${file}`, 'utf8');
     const leafTest = /if \(\(word & (0x[0-9a-f]+)\) === 0\) \{\s*const left = node \+ 1, right = ([^;]+);/.exec(source);
     const range = /const first = ([^,]+), end = ([^;]+);/.exec(source);
     expect(leafTest, 'the inner-node test and right child').not.toBeNull();
