@@ -41,6 +41,23 @@ export function label(g: CanvasRenderingContext2D, v: Canvas2D, x: number, y: nu
   g.textBaseline = 'alphabetic';
 }
 
+/** A label's box on the canvas, in CSS pixels: what a later label must not cover. */
+export interface LabelBox { x0: number; y0: number; x1: number; y1: number }
+
+/**
+ * Where a label goes so that it covers no label drawn before it: the first of
+ * `spots` (candidate boxes, in the order of preference) that overlaps none of
+ * `taken`, or the first spot when every one is covered. The chosen box joins
+ * `taken`. Labels of marks that fall close together on a ray (tMax.x and tMax.y
+ * a hair apart) then stack instead of printing over each other.
+ */
+export function freeSpot(taken: LabelBox[], spots: LabelBox[]): LabelBox {
+  const overlaps = (a: LabelBox, b: LabelBox) => a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+  const spot = spots.find((s) => !taken.some((t) => overlaps(s, t))) ?? spots[0];
+  taken.push(spot);
+  return spot;
+}
+
 export function line(g: CanvasRenderingContext2D, v: Canvas2D, x0: number, y0: number, x1: number, y1: number, color: string, width = 1, dash: number[] = []): void {
   const [ax, ay] = v.toScreen(x0, y0), [bx, by] = v.toScreen(x1, y1);
   g.save();

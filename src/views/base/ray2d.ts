@@ -1,9 +1,15 @@
 /** A 2D ray on a Canvas2D: drawn with marks at named parameters t, and dragged by its origin or direction handle. */
 import type { Canvas2D } from './canvas2d';
+import { freeSpot, LABEL_PX, type LabelBox } from './draw2d';
 import type { Ray } from '../../core/types';
 
 /** The ray as a line with its origin handle and direction handle, and marks at named parameters t. */
-export function drawRay(g: CanvasRenderingContext2D, v: Canvas2D, ray: Ray, length: number, marks: { t: number; label: string; color: string }[], handles = true): void {
+/**
+ * The ray from its origin handle, with its marks (a diamond at each t and its
+ * name). Returns the boxes of the names, so a widget can place more labels
+ * beside them without covering them (freeSpot in draw2d.ts).
+ */
+export function drawRay(g: CanvasRenderingContext2D, v: Canvas2D, ray: Ray, length: number, marks: { t: number; label: string; color: string }[], handles = true): LabelBox[] {
   const [ox, oy] = ray.origin, [dx, dy] = ray.direction;
   const at = (t: number) => v.toScreen(ox + dx * t, oy + dy * t);
   const [sx, sy] = at(0), [ex, ey] = at(length);
@@ -19,15 +25,20 @@ export function drawRay(g: CanvasRenderingContext2D, v: Canvas2D, ray: Ray, leng
     g.beginPath(); g.arc(hx, hy, 6, 0, Math.PI * 2); g.stroke();
   }
   // The marks' names (tNear, tSplit, tFar ...) at 14 px, readable from the back row at 720p (issue #14).
-  g.font = '14px ui-monospace, monospace';
-  let row = 0;
+  g.font = `${LABEL_PX}px ui-monospace, monospace`;
+  const taken: LabelBox[] = [];
   for (const m of marks) {
     if (!Number.isFinite(m.t)) continue;
     const [x, y] = at(m.t);
     g.fillStyle = m.color;
     g.beginPath(); g.moveTo(x, y - 7); g.lineTo(x + 7, y); g.lineTo(x, y + 7); g.lineTo(x - 7, y); g.closePath(); g.fill();
-    g.fillText(m.label, x + 9, y - 8 - 15 * (row++ % 2));
+    // The name above and right of its diamond; when a name already sits there, one row higher, or below.
+    const w = g.measureText(m.label).width, h = LABEL_PX + 2;
+    const rows = [0, 1, -2, 2, -3, 3];
+    const box = freeSpot(taken, rows.map((r) => ({ x0: x + 9, y0: y - 8 - h * (r + 1) + 3, x1: x + 9 + w, y1: y - 8 - h * r + 3 })));
+    g.fillText(m.label, box.x0, box.y1 - 3);
   }
+  return taken;
 }
 
 /** Where the direction handle is drawn: 0.25 world units along the unit direction. */

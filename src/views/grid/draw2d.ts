@@ -7,7 +7,7 @@
 import type { UniformGrid } from '../../core/grid';
 import type { Ray } from '../../core/types';
 import type { Canvas2D } from '../base/canvas2d';
-import { fillRect, fmt, label, line, orderColor } from '../base/draw2d';
+import { fillRect, fmt, freeSpot, label, LABEL_PX, line, orderColor, type LabelBox } from '../base/draw2d';
 import { drawRay } from '../base/ray2d';
 import { GRID_WALLS } from './scenes';
 import { S } from './strings';
@@ -40,8 +40,8 @@ export function drawGrid2d(g: CanvasRenderingContext2D, view: Canvas2D, grid: Un
   if (s.best) marks.push({ t: s.best.t, label: `hit ${fmt(s.best.t, 2)}`, color: '#9be37a' });
   const len = Math.hypot(ray.direction[0], ray.direction[1]) || 1;
   const end = s.event?.step === 'stop' && s.best ? Math.max(s.best.t, 0) : 2.2 / len;
-  drawRay(g, view, ray, end, marks);
-  if (s.tMax && s.tDelta) drawDeltas(g, view, ray, s.tMax, s.tDelta);
+  const taken = drawRay(g, view, ray, end, marks);
+  if (s.tMax && s.tDelta) drawDeltas(g, view, ray, s.tMax, s.tDelta, taken);
 }
 
 /** The walls: tested ones yellow, mailbox-skipped ones violet and dashed, the best hit green. */
@@ -59,7 +59,7 @@ function drawWalls(g: CanvasRenderingContext2D, view: Canvas2D, s: GridWalk): vo
 }
 
 /** tDelta: a bracket from each tMax to the crossing after it, dashed, beside the ray. */
-function drawDeltas(g: CanvasRenderingContext2D, view: Canvas2D, ray: Ray, tMax: number[], tDelta: number[]): void {
+function drawDeltas(g: CanvasRenderingContext2D, view: Canvas2D, ray: Ray, tMax: number[], tDelta: number[], taken: LabelBox[]): void {
   const [ox, oy] = ray.origin, [dx, dy] = ray.direction;
   const len = Math.hypot(dx, dy) || 1;
   const colors = [X_COLOUR, Y_COLOUR];
@@ -72,7 +72,16 @@ function drawDeltas(g: CanvasRenderingContext2D, view: Canvas2D, ray: Ray, tMax:
     line(g, view, ox + dx * t0 + px, oy + dy * t0 + py, ox + dx * t1 + px, oy + dy * t1 + py, colors[a], 2, [5, 3]);
     line(g, view, ox + dx * t0, oy + dy * t0, ox + dx * t0 + px, oy + dy * t0 + py, colors[a], 1);
     line(g, view, ox + dx * t1, oy + dy * t1, ox + dx * t1 + px, oy + dy * t1 + py, colors[a], 1);
-    const tm = (t0 + t1) / 2;
-    label(g, view, ox + dx * tm + px * 1.6, oy + dy * tm + py * 1.6, `tDelta.${AXES[a]} = ${fmt(tDelta[a], 3)}`, colors[a]);
+    // The name beside the bracket's middle, moved further out while it would cover the marks' names.
+    const tm = (t0 + t1) / 2, text = `tDelta.${AXES[a]} = ${fmt(tDelta[a], 3)}`;
+    g.font = `${LABEL_PX}px ui-monospace, monospace`;
+    const w = g.measureText(text).width, h = LABEL_PX + 2;
+    const spots = [1.6, 2.4, 3.2, 4, 4.8, 5.6].map((k) => {
+      const [sx, sy] = view.toScreen(ox + dx * tm + px * k, oy + dy * tm + py * k);
+      return { x0: sx - w / 2, y0: sy - h / 2, x1: sx + w / 2, y1: sy + h / 2 };
+    });
+    const box = freeSpot(taken, spots);
+    const [wx, wy] = view.toWorld((box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2);
+    label(g, view, wx, wy, text, colors[a]);
   }
 }
