@@ -24,7 +24,15 @@ function cspMeta(): Plugin {
 export default defineConfig({
   base: './',
   plugins: [cspMeta()],
-  build: { target: 'es2022', chunkSizeWarningLimit: 2000 },
+  build: {
+    target: 'es2022',
+    chunkSizeWarningLimit: 2000,
+    // three.js is one chunk of its own, holding nothing else: only a 3D view imports it
+    // (import() in kit/stepped-widget.ts and views/widget.ts), so a 2D page never
+    // downloads it. Left to itself the bundler put some of our small shared modules in
+    // three.js's chunk, which every page needing them then loaded.
+    rolldownOptions: { output: { codeSplitting: { groups: [{ name: 'three', test: /[\\/]node_modules[\\/]three[\\/]/ }] } } },
+  },
   server: { host: '127.0.0.1', port: 5173, headers },
   preview: { host: '127.0.0.1', port: 4173, headers },
 });

@@ -13,7 +13,7 @@ import { lang, onLangChange, setLang, t } from '../views/base/i18n';
 import { parseHash } from './router';
 import { homePage } from './pages/home';
 import { STRUCTURES } from './pages/structures';
-import { loadWidgets } from '../views/widget';
+import { hasOwnChunk, loadWidgets } from '../views/widget';
 import type { Page } from './pages/page';
 
 const app = document.getElementById('app')!;
@@ -68,9 +68,13 @@ async function pageFor(segments: string[], params: URLSearchParams): Promise<Pag
   if (first === 'lessons') {
     const [{ deckIndexPage, deckPage }, { lesson }] = await Promise.all([import('./lessons/deck'), import('./lessons/catalog')]);
     if (rest.length === 0) return deckIndexPage();
-    // The widgets of every slide of this lesson, so turning a slide never waits.
+    // The widgets of every slide of this lesson, so turning a slide never waits; but those that
+    // need three.js (a chunk of their own) only for the slide shown, so a 2D slide never loads it.
     const lessonHere = lesson(rest[0] === 'ru' ? 'ru' : 'en', rest[1] ?? '00-applications');
-    await loadWidgets(lessonHere?.slides.flatMap((s) => s.widgets.map((w) => w.name)) ?? []);
+    const slides = lessonHere?.slides ?? [];
+    const shown = slides[Number(rest[2]) - 1] ?? slides[0];
+    await loadWidgets([...slides.flatMap((s) => s.widgets.map((w) => w.name)).filter((name) => !hasOwnChunk(name)),
+      ...(shown?.widgets.map((w) => w.name) ?? [])]);
     return deckPage(rest[0], rest[1] ?? '00-applications', rest[2], notice);
   }
   const structure = STRUCTURES.find((s) => s.id === first);

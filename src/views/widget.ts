@@ -3,6 +3,7 @@
  * A slide embeds one by name (a fenced block ```widget zorder-riddle a=2 b=3```),
  * a page composes several; both get the same implementation.
  */
+import { loadMeshes } from './base/meshes';
 import { parseParams, type ParamSchema, type ParamValues } from './base/params';
 import { refreshReady } from './base/ready';
 
@@ -63,6 +64,30 @@ const FOLDERS: Record<string, () => Promise<unknown>> = {
 };
 const UNPREFIXED: Record<string, string> = { hiz: 'octree', 'quadtree-figures': 'octree' };
 
+/**
+ * The widgets that need three.js whatever view they show (a three.js scene, or meshes made
+ * with its geometry): each is its own chunk, left out of its folder's, so that the folder's
+ * other widgets (and every 2D view) never download three.js. The others load their 3D half
+ * only when it is shown (kit/stepped-widget.ts). Those that show the 3D meshes load them too.
+ */
+const OWN_CHUNKS: Record<string, () => Promise<unknown>> = {
+  'bih-bart': () => import('./bih/bart'),
+  'bsp-3d': () => import('./bsp/three-d'),
+  'bvh-frustum': () => Promise.all([import('./bvh/frustum'), loadMeshes()]),
+  'bvh-fps': () => import('./bvh/fps'),
+  'grid-stadium': () => import('./grid/stadium'),
+  hiz: () => import('./octree/hiz'),
+  'octree-voxels': () => Promise.all([import('./octree/voxels'), loadMeshes()]),
+  'zorder-curve': () => import('./zorder/curve'),
+  'zorder-cube': () => import('./zorder/curve'),
+  'layout-memory': () => Promise.all([import('./layout/memory'), loadMeshes()]),
+};
+
+/** Whether widget `name` is a chunk of its own (it needs three.js whatever it shows). */
+export function hasOwnChunk(name: string): boolean {
+  return name in OWN_CHUNKS;
+}
+
 /** The folder that defines widget `name`, or undefined for a name no folder has. */
 export function widgetFolder(name: string): string | undefined {
   const folder = UNPREFIXED[name] ?? name.split('-')[0];
@@ -70,16 +95,18 @@ export function widgetFolder(name: string): string | undefined {
 }
 
 /**
- * Loads the chunks that define these widgets, each once (a name no folder has
- * is left for createWidget to refuse with the list of known widgets).
+ * Loads the chunks that define these widgets, each once: a widget's own chunk if it
+ * has one, else its folder's (a name no folder has is left for createWidget to
+ * refuse with the list of known widgets).
  */
 export async function loadWidgets(names: Iterable<string>): Promise<void> {
-  const folders = new Set<string>();
+  const chunks = new Set<() => Promise<unknown>>();
   for (const name of names) {
     const folder = widgetFolder(name);
-    if (folder && !registry.has(name)) folders.add(folder);
+    if (registry.has(name) || !folder) continue;
+    chunks.add(OWN_CHUNKS[name] ?? FOLDERS[folder]);
   }
-  await Promise.all([...folders].map((folder) => FOLDERS[folder]()));
+  await Promise.all([...chunks].map((load) => load()));
 }
 
 /**

@@ -5,11 +5,12 @@
  *   - at 1280x720 the picture, the stepper, its caption and the lit code line are on screen together;
  *   - at 800 px wide no page scrolls sideways;
  *   - in RU mode no visible string is only in English (tests/helpers/latin-words.ts says what is kept);
- *   - step=99999 and ox=NaN say what they do; the 10^9-test comparison shows progress and can be cancelled.
+ *   - step=99999 and ox=NaN say what they do; the 10^9-test comparison shows progress and can be cancelled;
+ *   - a 2D page downloads no three.js; its 3D view loads it, keeps the link's step and draws.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Page } from 'playwright-core';
-import { closeBrowser, open, ready } from './helpers';
+import type { Page, Response as ChunkResponse } from 'playwright-core';
+import { closeBrowser, litPixels, open, ready } from './helpers';
 import { englishWords } from '../helpers/latin-words';
 
 /** The structure pages at their first part: each has a stepped picture with a code panel. */
@@ -45,6 +46,33 @@ async function rect(selector: string): Promise<{ top: number; bottom: number; le
     return r ? { top: r.top, bottom: r.bottom, left: r.left, right: r.right } : null;
   }, selector);
 }
+
+// First, while this page has loaded nothing but the home page: the kd-tree in 2D must not download
+// three.js (kit/stepped-widget.ts loads the 3D half only for the 3D view, views/widget.ts the widgets
+// that always need it). A chunk holds three.js when its text has three's __THREE__ mark.
+describe('three.js only where 3D is shown', () => {
+  it('the kd-tree in 2D requests no chunk with three.js; its 3D view loads it, keeps the step and draws', async () => {
+    const chunks: Promise<{ url: string; three: boolean }>[] = [];
+    const listen = (response: ChunkResponse) => {
+      if (response.url().endsWith('.js')) chunks.push(response.text().then((text) => ({ url: response.url(), three: text.includes('__THREE__') })));
+    };
+    page.on('response', listen);
+    try {
+      await go('#/kdtree');
+      expect(await page.locator('.widget[data-widget="kd-traversal"] canvas').count()).toBeGreaterThan(0);
+      const in2d = await Promise.all(chunks);
+      expect(in2d.filter((c) => c.three).map((c) => c.url)).toEqual([]);
+      await go('#/kdtree?view=3d&step=4');
+      expect((await Promise.all(chunks)).filter((c) => c.three).length).toBeGreaterThan(0);
+      // Ready only once the 3D picture has rendered: it is there, not blank, at the link's step.
+      expect(await litPixels(page, '.widget[data-widget="kd-traversal"] canvas.view3d')).toBeGreaterThan(0);
+      expect(await page.evaluate(() => window.location.hash)).toContain('step=4');
+      expect(await page.locator('.loading-3d').count()).toBe(0);
+    } finally {
+      page.off('response', listen);
+    }
+  });
+});
 
 describe('the projector layout', () => {
   it('at 1280x720 every structure page shows the picture, the stepper, the caption and the lit code line without scrolling', async () => {

@@ -7,7 +7,7 @@
 import { el } from '../../views/base/dom';
 import { t } from '../../views/base/i18n';
 import { parseParams, serializeParams, type ParamSchema } from '../../views/base/params';
-import { createWidget, widgetDefinition } from '../../views/widget';
+import { createWidget, loadWidgets, widgetDefinition } from '../../views/widget';
 import { formatHash, replaceHash } from '../router';
 import type { Page } from './page';
 
@@ -31,8 +31,13 @@ export interface StructurePageConfig {
   related?: { page: string; en: string; ru: string }[];
 }
 
-export function structurePage(config: StructurePageConfig): (params: URLSearchParams, notes: (text: string) => void) => Page {
-  return (params, notes) => mountStructurePage(config, params, notes);
+export function structurePage(config: StructurePageConfig): (params: URLSearchParams, notes: (text: string) => void) => Promise<Page> {
+  return async (params, notes) => {
+    // The shown part's widget may be a chunk of its own (one that needs three.js, views/widget.ts).
+    const shown = config.parts.find((p) => p.id === params.get('part')) ?? config.parts[0];
+    await loadWidgets([shown.widget]);
+    return mountStructurePage(config, params, notes);
+  };
 }
 
 function mountStructurePage(config: StructurePageConfig, params: URLSearchParams, notes: (text: string) => void): Page {

@@ -6,7 +6,7 @@
  */
 import type { Page } from './page';
 
-export type PageFactory = (params: URLSearchParams, notes: (text: string) => void) => Page;
+export type PageFactory = (params: URLSearchParams, notes: (text: string) => void) => Page | Promise<Page>;
 
 export interface StructureEntry {
   id: string;

@@ -8,13 +8,7 @@ import type { BihTree } from '../../core/bih';
 import type { AABB, Ray, TriangleMesh } from '../../core/types';
 import { boxEdges, meshObject } from '../base/three-parts';
 import { LEFT_COLOUR, RIGHT_COLOUR } from './draw2d';
-import type { BihWalk } from './walk';
-
-/** The tree's bounds as a box. */
-export function bihBounds(tree: BihTree): AABB {
-  const b = tree.bounds;
-  return { min: [b[0], b[1], b[2]], max: [b[3], b[4], b[5]] };
-}
+import { bihBounds, type BihWalk } from './walk';
 
 /** The mesh and the scene box; returns the box to frame. */
 export function buildBih3d(group: THREE.Group, mesh: TriangleMesh, tree: BihTree): AABB {

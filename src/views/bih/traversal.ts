@@ -25,9 +25,9 @@ import { StackPanel } from '../panels/stack-panel';
 import { TreeDiagram, type NodeMark } from '../panels/tree-diagram';
 import { defineWidget, type WidgetContext } from '../widget';
 import { drawBih2d, LEFT_COLOUR, RIGHT_COLOUR } from './draw2d';
-import { bihBounds, buildBih3d, drawBih3d } from './draw3d';
+import type * as Draw3d from './draw3d';
 import { S } from './strings';
-import { bihWalk, decodeBih, fmt3, fmt4, type BihWalk } from './walk';
+import { bihBounds, bihWalk, decodeBih, fmt3, fmt4, type BihWalk } from './walk';
 
 const MESHES = ['torus', 'teapot', 'bunny'];
 
@@ -58,7 +58,7 @@ export const DEFAULT_BIH_RAY: Ray = { origin: [-0.05, 0.12, 0], direction: [1, 0
 
 const WORLD = { minX: -0.1, minY: -0.05, maxX: 1.05, maxY: 1.05 };
 
-class BihTraversalWidget extends SteppedWidget<Values, BihTraverseEvent[]> {
+class BihTraversalWidget extends SteppedWidget<Values, BihTraverseEvent[], typeof Draw3d> {
   private readonly stack = new StackPanel(S.stack(), S.empty());
   private readonly diagram = new TreeDiagram(S.tree());
   private boxes: Box2[] = [];
@@ -72,6 +72,7 @@ class BihTraversalWidget extends SteppedWidget<Values, BihTraverseEvent[]> {
     super(v, ctx, {
       name: 'bih-traversal', errorId: 'bih-error', sources: [{ path: bihTraverseSource, text: traverseText }],
       view2d: { world: WORLD, label: S.picture2d(), height: 460 }, view3d: { label: S.picture3d(), height: 460 },
+      load3d: () => import('./draw3d'),
     }, []);
     const count = { label: S.boxes(), min: 1, max: 300, testId: 'bih-count', width: '5em', sceneChanged: true };
     const seed = { label: t('seed', 'зерно'), min: 0, max: 2 ** 31 - 1, testId: 'bih-seed', width: '5em', sceneChanged: true };
@@ -178,12 +179,12 @@ class BihTraversalWidget extends SteppedWidget<Values, BihTraverseEvent[]> {
     if (this.bih2) drawBih2d(g, view, { boxes: this.boxes, tree: this.tree, nodeBoxes: this.nodeBoxes }, this.ray, this.walkNow());
   }
 
-  protected override build3d(group: THREE.Group): AABB {
-    return buildBih3d(group, mesh(this.v.mesh as MeshName), this.tree);
+  protected override build3d(group: THREE.Group, d: typeof Draw3d): AABB {
+    return d.buildBih3d(group, mesh(this.v.mesh as MeshName), this.tree);
   }
 
-  protected override draw3d(group: THREE.Group): void {
-    if (this.bih3) drawBih3d(group, this.tree, this.nodeBoxes, this.ray, this.walkNow());
+  protected override draw3d(group: THREE.Group, d: typeof Draw3d): void {
+    if (this.bih3) d.drawBih3d(group, this.tree, this.nodeBoxes, this.ray, this.walkNow());
   }
 
   /**

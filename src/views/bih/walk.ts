@@ -5,6 +5,13 @@
  * algorithm), and the node names: paths of L and R from the root.
  */
 import type { BihStackEntry, BihTraverseEvent, BihTree } from '../../core/bih';
+import type { AABB } from '../../core/types';
+
+/** The tree's bounds as a box. */
+export function bihBounds(tree: BihTree): AABB {
+  const b = tree.bounds;
+  return { min: [b[0], b[1], b[2]], max: [b[3], b[4], b[5]] };
+}
 
 export type BihVisit = Extract<BihTraverseEvent, { step: 'visit' }>;
 

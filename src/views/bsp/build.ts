@@ -6,12 +6,11 @@
  * the plan. 3D: the room's polygons built the same way, the splitter's plane
  * a translucent quad.
  */
-import * as THREE from 'three';
 import buildText from '../../core/bsp/build.ts?raw';
 import { bspBuildSource, type BspBuildEvent } from '../../core/bsp';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
-import { ThreeView } from '../base/three-view';
+import { lazy3d, type Lazy3d } from '../base/lazy-3d';
 import { choiceName } from '../base/choices';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
@@ -26,7 +25,7 @@ import {
   BSP_2D_SCENES, BSP_SPLITTERS, SIDE_COLOURS, SPLITTER_COLOUR, WORLD2, buildRecorded, drawChord, drawNormal, drawSegment,
   fillPolygon, legend, nodePath, scene2d, scene3d, type BspSplitter, type BuiltBsp,
 } from './common';
-import { fragmentMesh, grownBox, planeQuad } from './three-parts';
+import type { BuildRoom3d, Fragment3d } from './build3d';
 
 export const bspBuildWidget = defineWidget({
   name: 'bsp-build',
@@ -115,8 +114,9 @@ class BspBuildWidget implements Widget {
   private readonly error = el('p', { class: 'field-error', role: 'alert', 'data-testid': 'bsp-error' });
   private readonly stats = el('p', { class: 'bsp-stats', 'data-testid': 'bsp-stats' });
   private view2d: Canvas2D | null = null;
-  private view3d: ThreeView | null = null;
-  private readonly group = new THREE.Group();
+  /** In 3D: the room, once three.js has loaded (until then "Loading 3D…" holds its place). */
+  private readonly loading3d: Lazy3d | null = null;
+  private room: BuildRoom3d | null = null;
   private built!: BuiltBsp;
   private current: BuildState | null = null;
   private diagramKey = '';
@@ -145,9 +145,9 @@ class BspBuildWidget implements Widget {
       this.error);
     let picture: HTMLElement;
     if (this.is3d) {
-      this.view3d = new ThreeView(t('The room, the polygons classified and the splitter\'s plane', 'Комната, классификация полигонов и плоскость разбиения'), 460);
-      this.view3d.scene.add(this.group);
-      picture = this.view3d.element;
+      const label = t('The room, the polygons classified and the splitter\'s plane', 'Комната, классификация полигонов и плоскость разбиения');
+      this.loading3d = lazy3d(460, () => import('./build3d'), ({ BuildRoom3d: Room }) => this.open3d(new Room(label, 460)));
+      picture = this.loading3d.place;
     } else {
       this.view2d = new Canvas2D({ world: WORLD2, yUp: true, label: t('The floor plan, the splitter and its line', 'План, разбивающий отрезок и его прямая'), height: 460 });
       this.view2d.draw = (g, view) => this.draw2d(g, view);
@@ -202,7 +202,8 @@ class BspBuildWidget implements Widget {
     this.stepper.dispose();
     this.exercise?.dispose();
     this.view2d?.dispose();
-    this.view3d?.dispose();
+    this.loading3d?.cancel();
+    this.room?.dispose();
   }
 
   private rebuild(step: number): void {
@@ -215,9 +216,7 @@ class BspBuildWidget implements Widget {
       return;
     }
     this.diagramKey = '';
-    if (this.view3d) {
-      this.view3d.frameBox(...grownBox(this.built.tree));
-    }
+    this.room?.frame(this.built.tree);
     this.stepper.events(kindsOfSteps(this.built.events));
     this.cursor.reset(this.built.events.length, step);
     this.show();
@@ -351,18 +350,22 @@ class BspBuildWidget implements Widget {
     if (s.splitter >= 0) drawNormal(g, view, tree, s.splitter, SPLITTER_COLOUR);
   }
 
+  /** The 3D picture loaded (bsp/build3d.ts): the room of the current tree, at the cursor's step. */
+  private open3d(room: BuildRoom3d): HTMLElement {
+    this.room = room;
+    if (this.built) { room.frame(this.built.tree); this.show(); }
+    return room.view.element;
+  }
+
   private update3d(s: BuildState): void {
-    const view = this.view3d;
-    if (!view) return;
-    view.clearGroup(this.group);
-    const tree = this.built.tree;
+    if (!this.room) return;
+    const fragments: Fragment3d[] = [];
     for (const f of s.alive) {
       const side = s.sides.get(f);
       const colour = f === s.splitter ? SPLITTER_COLOUR : side && side !== 'splitter' ? SIDE_COLOURS[side as keyof typeof SIDE_COLOURS] : s.placed.has(f) ? '#56627a' : s.list.includes(f) ? '#d7dde6' : '#8b95a7';
       const opacity = f === s.splitter ? 0.9 : side && side !== 'splitter' ? 0.6 : s.list.includes(f) ? 0.35 : 0.15;
-      this.group.add(fragmentMesh(tree, f, colour, opacity));
+      fragments.push({ f, colour, opacity });
     }
-    if (s.splitter >= 0) this.group.add(planeQuad(tree, s.splitter, SPLITTER_COLOUR));
-    view.requestRender();
+    this.room.draw(this.built.tree, fragments, s.splitter, SPLITTER_COLOUR);
   }
 }

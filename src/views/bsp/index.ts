@@ -2,4 +2,4 @@
 export { bspBuildWidget } from './build';
 export { bspPainterWidget } from './painter';
 export { bspCullWidget } from './cull';
-export { bsp3dWidget } from './three-d';
+// Loaded on its own when shown, since it needs three.js (OWN_CHUNKS in ../widget.ts): three-d.ts.

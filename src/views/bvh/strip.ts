@@ -20,6 +20,9 @@ export class NodeStrip {
   private arcs: SVGPathElement[] = [];
   private bars: { skip: SVGRectElement; stack: SVGRectElement }[] = [];
   private pointers: { skip: SVGGElement; stack: SVGGElement } | null = null;
+  /** The node the next frame scrolls to, and that frame's request (0: none). */
+  private scrollTarget = -1;
+  private scrollFrame = 0;
   private readonly header: HTMLElement;
 
   constructor(title: string) {
@@ -139,11 +142,20 @@ export class NodeStrip {
     this.scrollTo(current);
   }
 
+  /**
+   * Scrolls the strip to node `current` on the next frame: reading the scroll position here,
+   * in the middle of a step's writes, made the browser lay the page out once for this read
+   * and again for the rest of the step.
+   */
   private scrollTo(current: number): void {
-    if (this.cells[current]) {
+    this.scrollTarget = current;
+    if (this.scrollFrame) return;
+    this.scrollFrame = requestAnimationFrame(() => {
+      this.scrollFrame = 0;
+      if (!this.cells[this.scrollTarget]) return;
       const scroller = this.element.querySelector('.strip-scroll') as HTMLElement;
-      const x = current * CELL;
+      const x = this.scrollTarget * CELL;
       if (x < scroller.scrollLeft || x > scroller.scrollLeft + scroller.clientWidth - CELL) scroller.scrollLeft = Math.max(0, x - scroller.clientWidth / 2);
-    }
+    });
   }
 }

@@ -24,7 +24,7 @@ import { SteppedWidget, type Frame, type SteppedValues } from '../kit/stepped-wi
 import { TreeDiagram } from '../panels/tree-diagram';
 import { defineWidget, type WidgetContext } from '../widget';
 import { drawWalk2d, WALK_COLOUR } from './draw2d';
-import { buildBvh3d, drawBvh3d } from './draw3d';
+import type * as Draw3d from './draw3d';
 import { markDual, markSingle } from './marks';
 import { decodeBvh, diagramNodes, type BvhViewNode } from './model';
 import { NodeStrip } from './strip';
@@ -64,7 +64,7 @@ const UNIT: WorldRect = { minX: -0.1, minY: -0.05, maxX: 1.05, maxY: 1.05 };
 const LESSON_RAY: Ray = { origin: [-0.05, 0.18, 0], direction: [1, 0.55, 0] };
 const DUAL_RAY: Ray = { origin: [-0.05, 0.9, 0], direction: [1, -0.6, 0] };
 
-class BvhTraversalWidget extends SteppedWidget<Values, Recording> {
+class BvhTraversalWidget extends SteppedWidget<Values, Recording, typeof Draw3d> {
   private readonly strip = new NodeStrip(S.strip());
   private readonly diagram = new TreeDiagram(S.tree());
   private readonly body = el('div', { class: 'bvh-body' });
@@ -74,7 +74,9 @@ class BvhTraversalWidget extends SteppedWidget<Values, Recording> {
   private tracks: Track[] = [];
 
   constructor(v: Values, ctx: WidgetContext) {
-    super(v, ctx, { name: 'bvh-traversal', sources: [], view3d: { label: S.picture3d(), height: 440 } }, { length: 0, walks: {} });
+    super(v, ctx, {
+      name: 'bvh-traversal', sources: [], view3d: { label: S.picture3d(), height: 440 }, load3d: () => import('./draw3d'),
+    }, { length: 0, walks: {} });
     // A new mode lays the page out again and records the walks it shows.
     const relayout = (value: string) => { this.v.mode = value; this.layout(); this.rerecord(0); };
     const controls = [
@@ -104,7 +106,7 @@ class BvhTraversalWidget extends SteppedWidget<Values, Recording> {
     const key = (kind: TrackKind) => el('span', { class: `bvh-key ${kind}` }, S.key[kind]());
     this.strip.setLegend(this.dual ? el('span', {}, key('skip'), key('stack'), el('span', { class: 'bvh-key-note' }, S.key.bars())) : null);
     if (this.nodes.length) this.setStructure();
-    const parts = { view3d: this.view3d?.element ?? null, diagram: this.diagram.element, strip: this.strip.element,
+    const parts = { view3d: this.is3d ? this.picture : null, diagram: this.diagram.element, strip: this.strip.element,
       stepper: this.stepper.element };
     this.body.replaceChildren(...(this.dual ? dualLayout(this.tracks, parts) : singleLayout(this.tracks[0], parts)));
   }
@@ -218,11 +220,11 @@ class BvhTraversalWidget extends SteppedWidget<Values, Recording> {
     drawWalk2d(g, view, this.scene, this.nodes, this.ray, this.stateOf(kind), this.dual ? WALK_COLOUR[kind] : WALK_COLOUR.skip);
   }
 
-  protected override build3d(group: THREE.Group): AABB {
-    return buildBvh3d(group, mesh(this.v.mesh as MeshName), this.nodes, this.v.depth);
+  protected override build3d(group: THREE.Group, d: typeof Draw3d): AABB {
+    return d.buildBvh3d(group, mesh(this.v.mesh as MeshName), this.nodes, this.v.depth);
   }
 
-  protected override draw3d(group: THREE.Group): void {
-    if (this.bvh) drawBvh3d(group, this.nodes, this.ray, this.tracks.map((track) => [track.kind, this.stateOf(track.kind)]), this.dual);
+  protected override draw3d(group: THREE.Group, d: typeof Draw3d): void {
+    if (this.bvh) d.drawBvh3d(group, this.nodes, this.ray, this.tracks.map((track) => [track.kind, this.stateOf(track.kind)]), this.dual);
   }
 }

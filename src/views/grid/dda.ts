@@ -21,7 +21,7 @@ import { EXERCISE_PARAMS, type ExerciseValues, type Question } from '../kit/exer
 import { SteppedWidget, type Frame, type SteppedValues } from '../kit/stepped-widget';
 import { defineWidget, type WidgetContext } from '../widget';
 import { drawGrid2d } from './draw2d';
-import { buildGrid3d, drawGrid3d } from './draw3d';
+import type * as Draw3d from './draw3d';
 import { GRID_RAY_2D, gridMesh, wallMesh, type GridMeshName } from './scenes';
 import { S } from './strings';
 import { AXES, gridWalk, type GridWalk } from './walk';
@@ -44,7 +44,7 @@ type Values = SteppedValues & ExerciseValues & { resolution: number; mesh: strin
 
 const WORLD = { minX: -0.22, minY: -0.04, maxX: 1.04, maxY: 1.04 };
 
-class GridDdaWidget extends SteppedWidget<Values, GridTraversalEvent[]> {
+class GridDdaWidget extends SteppedWidget<Values, GridTraversalEvent[], typeof Draw3d> {
   private grid: UniformGrid | null = null;
 
   constructor(v: Values, ctx: WidgetContext) {
@@ -54,6 +54,7 @@ class GridDdaWidget extends SteppedWidget<Values, GridTraversalEvent[]> {
       sources: [{ path: gridTraverseSource, text: traverseText }, { path: gridDdaSource, text: ddaText }],
       view2d: { world: WORLD, label: S.picture2d(), height: slide ? 420 : 540 },
       view3d: { label: S.picture3d(), height: slide ? 400 : 460 },
+      load3d: () => import('./draw3d'),
     }, []);
     this.ray = GRID_RAY_2D;
     const [traverseCode, ddaCode] = this.code;
@@ -186,11 +187,11 @@ class GridDdaWidget extends SteppedWidget<Values, GridTraversalEvent[]> {
     if (this.grid) drawGrid2d(g, view, this.grid, this.ray, this.walkNow());
   }
 
-  protected override build3d(group: THREE.Group): AABB {
-    return buildGrid3d(group, gridMesh(this.v.mesh as GridMeshName), this.grid!);
+  protected override build3d(group: THREE.Group, d: typeof Draw3d): AABB {
+    return d.buildGrid3d(group, gridMesh(this.v.mesh as GridMeshName), this.grid!);
   }
 
-  protected override draw3d(group: THREE.Group): void {
-    if (this.grid) drawGrid3d(group, gridMesh(this.v.mesh as GridMeshName), this.grid, this.ray, this.walkNow());
+  protected override draw3d(group: THREE.Group, d: typeof Draw3d): void {
+    if (this.grid) d.drawGrid3d(group, gridMesh(this.v.mesh as GridMeshName), this.grid, this.ray, this.walkNow());
   }
 }

@@ -23,7 +23,7 @@ import { StackPanel } from '../panels/stack-panel';
 import { TreeDiagram, type NodeMark } from '../panels/tree-diagram';
 import { defineWidget, type WidgetContext } from '../widget';
 import { drawKdTraversal2d } from './draw2d';
-import { buildKd3d, drawKd3d } from './draw3d';
+import type * as Draw3d from './draw3d';
 import { decodeKdTree, diagramNodes, type KdViewNode } from './model';
 import { buildMesh, buildScene2, mesh, scene2, type MeshName, type Scene2, type Scene2Name } from './scenes';
 import { S } from './strings';
@@ -53,7 +53,7 @@ type Values = SteppedValues & ExerciseValues & { scene: string; mesh: string; st
 const WORLD = { minX: -0.1, minY: -0.05, maxX: 1.05, maxY: 1.05 };
 const fmt = (x: number) => (Number.isFinite(x) ? x.toFixed(3) : String(x));
 
-class KdTraversalWidget extends SteppedWidget<Values, KdTraversalEvent[]> {
+class KdTraversalWidget extends SteppedWidget<Values, KdTraversalEvent[], typeof Draw3d> {
   private readonly stack = new StackPanel(S.stack(), S.empty());
   private readonly diagram = new TreeDiagram(S.tree());
   private scene: Scene2 | null = null;
@@ -65,6 +65,7 @@ class KdTraversalWidget extends SteppedWidget<Values, KdTraversalEvent[]> {
     super(v, ctx, {
       name: 'kd-traversal', errorId: 'kd-error', sources: [{ path: kdTraverseSource, text: traverseText }],
       view2d: { world: WORLD, label: S.picture2d(), height: 440 }, view3d: { label: S.picture3d(), height: 440 },
+      load3d: () => import('./draw3d'),
     }, []);
     this.mount(this.is3d ? S.lead3d() : S.lead2d(), [
       this.is3d ? this.select('mesh', S.mesh(), ['torus', 'teapot', 'bunny'], 'kd-mesh')
@@ -172,11 +173,11 @@ class KdTraversalWidget extends SteppedWidget<Values, KdTraversalEvent[]> {
     drawKdTraversal2d(g, view, this.nodes, this.scene, this.ray, visited, eventAt(this.recording, this.cursor.index));
   }
 
-  protected override build3d(group: THREE.Group): AABB {
-    return buildKd3d(group, mesh(this.v.mesh as MeshName), this.kd3!.tree.bounds);
+  protected override build3d(group: THREE.Group, d: typeof Draw3d): AABB {
+    return d.buildKd3d(group, mesh(this.v.mesh as MeshName), this.kd3!.tree.bounds);
   }
 
-  protected override draw3d(group: THREE.Group): void {
-    if (this.kd3) drawKd3d(group, this.nodes, this.kd3.tree.bounds, this.ray, eventAt(this.recording, this.cursor.index));
+  protected override draw3d(group: THREE.Group, d: typeof Draw3d): void {
+    if (this.kd3) d.drawKd3d(group, this.nodes, this.kd3.tree.bounds, this.ray, eventAt(this.recording, this.cursor.index));
   }
 }

@@ -35,6 +35,26 @@ export const EVENT_KINDS: Record<EventKind, EventKindInfo> = {
   hit: { label: () => t('hit', 'попадание'), key: 'h', colour: '#ff4080' },
 };
 
+/**
+ * Inside the lesson deck, S, N and C are the deck's own keys (presenter window, notes, class
+ * mode), even while a widget has the keys: there these kinds jump with another letter.
+ * The deck counts itself in with `enterDeck()` (a counter, as one deck page is made before the last is gone).
+ */
+const DECK_KEYS: Partial<Record<EventKind, string>> = { node: 'e', split: 't', cell: 'g' };
+let decksOpen = 0;
+
+/** Called by the deck while it is shown; the function it returns leaves. */
+export function enterDeck(): () => void {
+  decksOpen++;
+  let left = false;
+  return () => { if (!left) { left = true; decksOpen--; } };
+}
+
+/** The letter that jumps to the next event of `kind` here (in a deck: S, N and C stay the deck's). */
+export function keyOf(kind: EventKind): string {
+  return (decksOpen > 0 ? DECK_KEYS[kind] : undefined) ?? EVENT_KINDS[kind].key;
+}
+
 /** The core's step names, shared by most structures, and the kind each is. */
 const STEP_KINDS: Record<string, EventKind> = {
   'push': 'push', 'push-far': 'push',

@@ -11,8 +11,8 @@
  *   record(ray)          the walk recorded as events (or several walks in lockstep)
  *   frame(index)         what the panels say at a position: caption, lit steps, state rows
  *   draw2d(g, view)      the picture at the cursor in 2D
- *   build3d(group)       the structure's 3D objects (once a build); returns the box to frame
- *   draw3d(group)        the objects of the step at the cursor in 3D
+ *   build3d(group, d)    the structure's 3D objects (once a build); returns the box to frame
+ *   draw3d(group, d)     the objects of the step at the cursor in 3D
  * and lays its parts out with mount(lead, controls, ...body). docs/widgets.md
  * walks through one. Optional:
  *   kinds()              the event kind of each event, for the stepper's jumps and
@@ -23,10 +23,18 @@
  * The ray is dragged, moved with the keyboard on the focused canvas (arrows move
  * the origin, Shift+arrows turn it) and typed in the ray fields under the controls.
  *
+ * The 3D half loads only when it is shown. three.js, ThreeView, the 3D meshes
+ * and the widget's own 3D drawing (`load3d: () => import('./draw3d')`, whose
+ * module is the `d` given to build3d and draw3d) are imported when the view is
+ * 3D, so a 2D page never downloads them. Meanwhile the picture's place says
+ * "Loading 3D…", and the build, the walk and the link's step and ray wait for
+ * them; the panels and the stepper are there at once.
+ *
  * Ready: the root's data-ready is false while a walk is recorded and until every
  * picture has drawn the new step (base/ready.ts), then true; tests wait for it.
+ * In 3D it stays false until the 3D view has loaded and drawn its first step.
  */
-import * as THREE from 'three';
+import type * as THREE from 'three';
 import type { AABB, Ray } from '../../core/types';
 import { Canvas2D, type WorldRect } from '../base/canvas2d';
 import { Cursor } from '../base/cursor';
@@ -34,8 +42,10 @@ import { el, selectField } from '../base/dom';
 import { t } from '../base/i18n';
 import { rayDrag, rayKey } from '../base/ray2d';
 import { rayFromLink, type RayLinkValues } from '../base/ray-link';
+import { loadMeshes } from '../base/meshes';
+import { lazy3d, type Lazy3d } from '../base/lazy-3d';
 import { markBusy } from '../base/ready';
-import { ThreeView } from '../base/three-view';
+import type { ThreeView } from '../base/three-view';
 import { CodePanel, type SourceFile } from '../panels/code-panel';
 import { StatePanel, type StateRow } from '../panels/state-panel';
 import { Stepper } from '../panels/stepper';
@@ -50,7 +60,7 @@ export type SteppedValues = RayLinkValues & { step: number };
 export interface Picture2D { world: WorldRect; label: string; height: number }
 export interface Picture3D { label: string; height: number }
 
-export interface SteppedOptions {
+export interface SteppedOptions<D = unknown> {
   /** The registered name: the root's class and data-widget. */
   name: string;
   /** The code panels, in the order of Frame.steps. */
@@ -60,6 +70,8 @@ export interface SteppedOptions {
   /** The 2D canvas; left out by a widget that makes its own canvases (canvas2d()). */
   view2d?: Picture2D;
   view3d: Picture3D;
+  /** The widget's 3D drawing, imported when the 3D view is shown: `() => import('./draw3d')` (given to build3d and draw3d). */
+  load3d?: () => Promise<D>;
   /** A parameter change that keeps the scene keeps the step too (rebuild(false)); otherwise it goes back to 0. */
   keepStep?: boolean;
 }
@@ -79,7 +91,7 @@ export function eventAt<E>(events: readonly E[], index: number): E | null {
   return index === 0 ? null : events[Math.min(index, events.length) - 1] ?? null;
 }
 
-export abstract class SteppedWidget<V extends SteppedValues, R extends { length: number }> implements Widget {
+export abstract class SteppedWidget<V extends SteppedValues, R extends { length: number }, D = unknown> implements Widget {
   readonly element: HTMLElement;
   protected readonly is3d: boolean;
   protected readonly cursor = new Cursor();
@@ -89,10 +101,16 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
   protected readonly lead = el('p', { class: 'widget-lead' });
   protected readonly error: HTMLElement;
   protected readonly view2d: Canvas2D | null = null;
-  protected readonly view3d: ThreeView | null = null;
+  /** The 3D view, once it has loaded (until then `loading3d` holds its place). */
+  protected view3d: ThreeView | null = null;
   /** The 3D objects of the structure (made again with it) and of the current step (made again every step). */
-  protected readonly structure3d = new THREE.Group();
-  protected readonly step3d = new THREE.Group();
+  private structure3d: THREE.Group | null = null;
+  private step3d: THREE.Group | null = null;
+  /** The place of the 3D picture while three.js and the widget's 3D drawing load: "Loading 3D…" (base/lazy-3d.ts). */
+  private loading3d: Lazy3d | null = null;
+  /** What the 3D half loaded: three.js itself and the widget's 3D drawing module. */
+  private three: typeof THREE | null = null;
+  private drawing3d: D | null = null;
   protected ray: Ray = { origin: [0, 0, 0], direction: [1, 0, 0] };
   /** With `exercise=1` and a widget that asks questions: the "predict the next step" panel under the stepper. */
   protected readonly exercise: Exercise | null = null;
@@ -100,7 +118,7 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
   private readonly rayFields: HTMLInputElement[] = [];
 
   /** `recording` is the timeline before the first recording (an empty walk). */
-  constructor(protected readonly v: V, protected readonly ctx: WidgetContext, private readonly options: SteppedOptions,
+  constructor(protected readonly v: V, protected readonly ctx: WidgetContext, private readonly options: SteppedOptions<D>,
     protected recording: R) {
     this.is3d = ctx.view === '3d';
     this.element = el('div', { class: `widget ${options.name}`, 'data-widget': options.name });
@@ -108,9 +126,10 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
     this.error = el('p', { class: 'field-error', role: 'alert', 'data-testid': options.errorId });
     this.code = options.sources.map((file) => new CodePanel(file.text, file.path));
     if (this.is3d) {
-      this.view3d = new ThreeView(options.view3d.label, options.view3d.height);
-      this.view3d.scene.add(this.structure3d, this.step3d);
-      this.view3d.renderer.domElement.addEventListener('click', (event) => this.aim(this.view3d!.rayThroughPixel(event)));
+      // three.js, ThreeView, the meshes and the widget's 3D drawing; then the build, the walk and the link's step.
+      this.loading3d = lazy3d(options.view3d.height,
+        () => Promise.all([import('three'), import('../base/three-view'), options.load3d?.() ?? null, loadMeshes()]),
+        ([three, { ThreeView: View }, drawing]) => this.open3d(three, new View(options.view3d.label, options.view3d.height), drawing));
     } else if (options.view2d) {
       this.view2d = this.canvas2d(options.view2d, (g, view) => this.draw2d?.(g, view));
       if (this.hover) this.view2d.hover = (x, y) => this.hover!(x, y);
@@ -132,8 +151,8 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
   protected abstract frame(index: number): Frame;
   protected draw2d?(g: CanvasRenderingContext2D, view: Canvas2D): void;
   protected hover?(x: number, y: number): string | null;
-  protected build3d?(group: THREE.Group): AABB;
-  protected draw3d?(group: THREE.Group): void;
+  protected build3d?(group: THREE.Group, d: D): AABB;
+  protected draw3d?(group: THREE.Group, d: D): void;
   protected question?(index: number): Question | null;
   protected pick?(x: number, y: number): string | null;
   /** The walk's result (what was hit and where, or that nothing was), said after the caption of the last step. */
@@ -151,9 +170,9 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
     return Array.isArray(r) ? r.map((e) => (typeof e?.step === 'string' ? kindOfStep(e.step) : null)) : [];
   }
 
-  /** The picture of the view the page asked for (the 3D view, or the 2D canvas). */
+  /** The picture of the view the page asked for (the 3D view, or its place while it loads, or the 2D canvas). */
   protected get picture(): HTMLElement {
-    return (this.view3d?.element ?? this.view2d?.element)!;
+    return (this.view3d?.element ?? this.loading3d?.place ?? this.view2d?.element)!;
   }
 
   /** Fills the root (lead sentence, controls with the error line, the widget's parts), then builds, records and seeks the link's step. */
@@ -162,13 +181,33 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
     this.element.append(this.lead, el('div', { class: 'operand-row' }, ...controls, this.rayControls(), this.error), ...body);
     if (this.exercise) this.stepper.element.after(this.exercise.element);
     this.cursor.onChange(() => this.show());
+    // In 3D the start waits for the 3D half (open3d).
+    if (!this.is3d) this.start();
+  }
+
+  /** Builds, records and goes to the link's step (in 3D once the 3D half has loaded). */
+  private start(): void {
     this.rebuild(false);
     this.cursor.seek(this.v.step);
     if (this.exercise && this.v.step === 0) this.exercise.toFirstQuestion();
     this.exercise?.show();
   }
 
+  /** The 3D half has loaded: its view takes the place of "Loading 3D…", and the widget starts. */
+  private open3d(three: typeof THREE, view: ThreeView, drawing: D | null): HTMLElement {
+    this.three = three;
+    this.drawing3d = drawing;
+    this.structure3d = new three.Group();
+    this.step3d = new three.Group();
+    view.scene.add(this.structure3d, this.step3d);
+    view.renderer.domElement.addEventListener('click', (event) => this.aim(view.rayThroughPixel(event)));
+    this.view3d = view;
+    this.start();
+    return view.element;
+  }
+
   dispose(): void {
+    this.loading3d?.cancel();
     this.cursor.dispose();
     this.stepper.dispose();
     this.exercise?.dispose();
@@ -183,6 +222,7 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
 
   /** Builds the structure again; on success records the walk (at step 0, or the same step if options.keepStep and the scene stays). */
   protected rebuild(sceneChanged: boolean): void {
+    if (this.is3d && !this.view3d) return;   // a field changed while the 3D half loads: the start builds with it
     try {
       this.ray = this.build(sceneChanged);
       if (this.view3d && this.build3d) this.rebuild3d();
@@ -196,6 +236,7 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
 
   /** Records the walk of the current ray again; a ray that cannot be walked keeps the last good timeline. */
   protected rerecord(step: number): void {
+    if (this.is3d && !this.view3d) return;
     markBusy(this.element, true);
     try {
       this.recording = this.record(this.ray);
@@ -213,21 +254,24 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
 
   /** Shows the position of the cursor: panels, pictures, and the link. */
   protected show(): void {
+    if (this.is3d && !this.view3d) return;   // nothing is built before the 3D half has loaded
     const frame = this.frame(this.cursor.index);
     frame.steps?.forEach((step, i) => this.code[i].show(step));
     const last = this.outcome && this.recording.length > 0 && this.cursor.index === this.cursor.length;
     this.stepper.caption(last ? `${frame.caption} ${this.outcome!()}` : frame.caption);
     if (frame.rows) this.state.show(frame.rows);
     for (const canvas of this.canvases) canvas.requestDraw();
-    if (this.view3d && this.draw3d) {
+    if (this.view3d && this.step3d && this.draw3d) {
       this.view3d.clearGroup(this.step3d);
-      this.draw3d(this.step3d);
+      this.draw3d(this.step3d, this.drawing3d as D);
       this.view3d.requestRender();
     }
     const [ox, oy, oz] = this.ray.origin, [dx, dy, dz] = this.ray.direction;
     [ox, oy, oz, dx, dy, dz].forEach((x, i) => {
       const field = this.rayFields[i];
-      if (field && document.activeElement !== field) field.value = String(Number(x.toFixed(4)));
+      // Only a changed value is written: an equal write still costs the browser a layout every step.
+      const text = String(Number(x.toFixed(4)));
+      if (field && document.activeElement !== field && field.value !== text) field.value = text;
     });
     const values = this.v as unknown as Record<string, string | number | boolean>;
     this.ctx.onState?.({ ...values, ox, oy, oz, dx, dy, dz, step: this.cursor.index });
@@ -235,10 +279,11 @@ export abstract class SteppedWidget<V extends SteppedValues, R extends { length:
 
   /** Makes the structure's 3D objects again and frames them (a build, or a change of what is shown of it). */
   protected rebuild3d(): void {
-    const view = this.view3d!;
-    view.clearGroup(this.structure3d);
-    const { min, max } = this.build3d!(this.structure3d);
-    view.frameBox(new THREE.Vector3(...min), new THREE.Vector3(...max));
+    const view = this.view3d, group = this.structure3d, three = this.three;
+    if (!view || !group || !three) return;
+    view.clearGroup(group);
+    const { min, max } = this.build3d!(group, this.drawing3d as D);
+    view.frameBox(new three.Vector3(...min), new three.Vector3(...max));
   }
 
   /** A new ray (dragged in 2D, aimed in 3D): the walk is recorded again and shown at its end. */

@@ -1,5 +1,4 @@
 /** The octree widgets; importing this module registers them. */
 export { octreeTraversalWidget } from './traversal';
 export { quadtreeFiguresWidget } from './figures';
-export { hizWidget } from './hiz';
-export { octreeVoxelsWidget } from './voxels';
+// Loaded on its own when shown, since it needs three.js (OWN_CHUNKS in ../widget.ts): hiz.ts, voxels.ts.

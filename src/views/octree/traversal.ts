@@ -26,7 +26,8 @@ import { EXERCISE_PARAMS, type ExerciseValues, type Question } from '../kit/exer
 import { SteppedWidget, type Frame, type SteppedValues } from '../kit/stepped-widget';
 import { defineWidget, type WidgetContext } from '../widget';
 import { drawQuadtree2d } from './draw2d';
-import { buildOctree3d, drawOctree3d, type OctreeBox } from './draw3d';
+import type * as Draw3d from './draw3d';
+import type { OctreeBox } from './draw3d';
 import { ExitTablePanel } from './exit-table';
 import { S } from './strings';
 import { octreeWalk, type OctreeAnyEvent, type OctreeWalk } from './walk';
@@ -51,7 +52,7 @@ const SEGMENTS = randomSegments2(14, 11, 0.28);
 const RAY_2D: Ray = { origin: [-0.12, 0.08, 0], direction: [1, 0.62, 0] };
 const WORLD = { minX: -0.16, minY: -0.04, maxX: 1.06, maxY: 1.06 };
 
-class OctreeTraversalWidget extends SteppedWidget<Values, OctreeAnyEvent[]> {
+class OctreeTraversalWidget extends SteppedWidget<Values, OctreeAnyEvent[], typeof Draw3d> {
   private readonly table: ExitTablePanel;
   private readonly aBits = el('div', { class: 'octree-abits', 'data-testid': 'octree-abits' });
   private quad: QuadtreeData | null = null;
@@ -65,6 +66,7 @@ class OctreeTraversalWidget extends SteppedWidget<Values, OctreeAnyEvent[]> {
       name: 'octree-traversal', errorId: 'octree-error', keepStep: true,
       sources: [ctx.view === '3d' ? { path: octreeTraverseSource, text: octreeText } : { path: quadtreeTraverseSource, text: quadText }],
       view2d: { world: WORLD, label: S.picture2d(), height }, view3d: { label: S.picture3d(), height },
+      load3d: () => import('./draw3d'),
     }, []);
     this.ray = RAY_2D;
     this.table = this.is3d
@@ -208,12 +210,12 @@ class OctreeTraversalWidget extends SteppedWidget<Values, OctreeAnyEvent[]> {
     if (this.quad) drawQuadtree2d(g, view, this.quadCells, SEGMENTS, this.ray, octreeWalk(this.recording, this.cursor.index));
   }
 
-  protected override build3d(group: THREE.Group): AABB {
-    return buildOctree3d(group, gridMesh(this.v.mesh as GridMeshName), this.octree!);
+  protected override build3d(group: THREE.Group, d: typeof Draw3d): AABB {
+    return d.buildOctree3d(group, gridMesh(this.v.mesh as GridMeshName), this.octree!);
   }
 
-  protected override draw3d(group: THREE.Group): void {
+  protected override draw3d(group: THREE.Group, d: typeof Draw3d): void {
     const mesh = gridMesh(this.v.mesh as GridMeshName);
-    if (this.octree) drawOctree3d(group, mesh, this.octree, this.boxes, this.ray, octreeWalk(this.recording, this.cursor.index));
+    if (this.octree) d.drawOctree3d(group, mesh, this.octree, this.boxes, this.ray, octreeWalk(this.recording, this.cursor.index));
   }
 }

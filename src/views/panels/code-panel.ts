@@ -1,7 +1,7 @@
 /**
  * The code panel: the real source file that runs (imported with Vite's `?raw`),
  * highlighted, with the line of the current `// @step name` marker lit and
- * scrolled into view, and the current event's caption above it.
+ * scrolled into view (only when it is not in view already).
  *
  * The lines show as plain text at once and take their colours a moment later
  * (highlighting a long file costs a few hundred milliseconds in a slow browser,
@@ -86,12 +86,21 @@ export class CodePanel {
     requestAnimationFrame(() => this.scrollTo(line));
   }
 
-  /** Scrolls inside the panel only (scrollIntoView would scroll the page too), the line in the middle. */
+  /**
+   * Scrolls inside the panel only (scrollIntoView would scroll the page too), the line in the
+   * middle, and only when the line is not well inside the view already: a step to the next
+   * line then leaves the code still, for the eye and for the browser (a scroll repaints the
+   * panel). All the layout is read first and written once, so the browser lays out once.
+   */
   private scrollTo(line: number): void {
     if (line !== this.current) return;
     const element = this.lineElements[line];
-    const top = element.offsetTop - this.body.clientHeight / 2 + element.offsetHeight / 2;
-    this.body.scrollTop = Math.max(0, top);
+    const lineTop = element.offsetTop, lineHeight = element.offsetHeight;
+    const viewTop = this.body.scrollTop, viewHeight = this.body.clientHeight;
+    // "Well inside": not in the top or bottom fifth of the view, where the eye barely finds it.
+    const margin = viewHeight / 5;
+    if (lineTop >= viewTop + margin && lineTop + lineHeight <= viewTop + viewHeight - margin) return;
+    this.body.scrollTop = Math.max(0, lineTop - viewHeight / 2 + lineHeight / 2);
   }
 
   hasStep(step: string): boolean {

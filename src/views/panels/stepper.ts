@@ -20,7 +20,7 @@
 import type { Cursor } from '../base/cursor';
 import { el } from '../base/dom';
 import { t } from '../base/i18n';
-import { EVENT_KINDS, type EventKind } from '../kit/events';
+import { EVENT_KINDS, keyOf, type EventKind } from '../kit/events';
 
 export interface StepperOptions {
   keyboard: 'global' | 'focus';
@@ -53,6 +53,9 @@ export class Stepper {
   readonly element: HTMLElement;
   private readonly slider: HTMLInputElement;
   private readonly position: HTMLElement;
+  /** The text nodes a step rewrites in place (the position "12 / 57" and the caption). */
+  private readonly positionText = document.createTextNode('');
+  private readonly captionText = document.createTextNode('');
   private readonly playButton: HTMLButtonElement;
   private readonly captionBox: HTMLElement;
   private readonly jumpRow: HTMLElement;
@@ -79,11 +82,11 @@ export class Stepper {
     this.marks.setAttribute('aria-hidden', 'true');
     this.marks.setAttribute('preserveAspectRatio', 'none');
     this.marks.setAttribute('data-testid', 'step-marks');
-    this.position = el('span', { class: 'step-position', 'data-testid': 'step-position' });
+    this.position = el('span', { class: 'step-position', 'data-testid': 'step-position' }, this.positionText);
     const speed = el('select', { title: t('Steps a second', 'Шагов в секунду'), 'aria-label': t('Speed', 'Скорость') });
     for (const s of SPEEDS) speed.append(el('option', { value: s, selected: s === cursor.speed }, `${s}/s`));
     speed.addEventListener('change', () => { cursor.speed = Number(speed.value); });
-    this.captionBox = el('div', { class: 'step-caption', 'data-testid': 'step-caption', 'aria-live': 'polite', 'aria-atomic': 'true' });
+    this.captionBox = el('div', { class: 'step-caption', 'data-testid': 'step-caption', 'aria-live': 'polite', 'aria-atomic': 'true' }, this.captionText);
     this.jumpRow = el('div', { class: 'step-jumps', role: 'group', 'aria-label': t('Jump to an event', 'Переход к событию'), hidden: true });
     this.element = el('div', {
       class: 'stepper', tabindex: 0, role: 'group', 'aria-label': t('Steps of the trace', 'Шаги трассы'),
@@ -108,7 +111,7 @@ export class Stepper {
 
   /** The sentence under the controls that says what the current step does. */
   caption(text: string): void {
-    if (this.captionBox.textContent !== text) this.captionBox.textContent = text;
+    setText(this.captionText, text);
   }
 
   /**
@@ -130,7 +133,7 @@ export class Stepper {
     for (const kind of Object.keys(EVENT_KINDS) as EventKind[]) {
       const at = this.positions.get(kind);
       if (!at) continue;
-      const info = EVENT_KINDS[kind], key = info.key.toUpperCase();
+      const info = EVENT_KINDS[kind], key = keyOf(kind).toUpperCase();
       const jump = (direction: 1 | -1, text: string, title: string, testId: string) => {
         const b = el('button', { type: 'button', class: 'step-jump', title, 'aria-label': title, 'data-testid': testId }, text);
         b.addEventListener('click', () => this.jump(kind, direction));
@@ -167,11 +170,21 @@ export class Stepper {
     this.element.remove();
   }
 
+  /**
+   * Shows the cursor: slider, "12 / 57" and the play button. Each is written only when it
+   * changes (a step changes two numbers): an equal write, or the button's icon made again,
+   * still costs the browser style, layout and paint, on every step.
+   */
   private update(): void {
-    this.slider.max = String(this.cursor.length);
-    this.slider.value = String(this.cursor.index);
-    this.position.textContent = `${this.cursor.index} / ${this.cursor.length}`;
-    this.playButton.innerHTML = ICONS[this.cursor.playing ? 'pause' : 'play'];
+    const max = String(this.cursor.length), value = String(this.cursor.index);
+    if (this.slider.max !== max) this.slider.max = max;
+    if (this.slider.value !== value) this.slider.value = value;
+    setText(this.positionText, `${this.cursor.index} / ${this.cursor.length}`);
+    const icon = this.cursor.playing ? 'pause' : 'play';
+    if (this.playButton.dataset.icon !== icon) {
+      this.playButton.dataset.icon = icon;
+      this.playButton.innerHTML = ICONS[icon];
+    }
   }
 
   private handleKey(event: KeyboardEvent): void {
@@ -198,11 +211,16 @@ export class Stepper {
   /** A jump button's letter: the next event of its kind, with Shift the previous one. Only kinds the trace has. */
   private jumpKey(event: KeyboardEvent): boolean {
     const key = event.key.toLowerCase();
-    for (const [kind, info] of Object.entries(EVENT_KINDS) as [EventKind, (typeof EVENT_KINDS)[EventKind]][]) {
-      if (info.key !== key || !this.positions.has(kind)) continue;
+    for (const kind of Object.keys(EVENT_KINDS) as EventKind[]) {
+      if (keyOf(kind) !== key || !this.positions.has(kind)) continue;
       this.jump(kind, event.shiftKey ? -1 : 1);
       return true;
     }
     return false;
   }
+}
+
+/** Writes a text node only when its text changes. */
+function setText(node: Text, text: string): void {
+  if (node.data !== text) node.data = text;
 }

@@ -5,16 +5,15 @@
  * interleaves three operands in triples. The real source runs, its current
  * `// @step` line lit.
  */
-import * as THREE from 'three';
 import mortonText from '../../core/zorder/morton.ts?raw';
 import {
-  mortonDecode2, mortonDecode3, mortonEncode2Loop, mortonEncode2Table, mortonEncode3Loop, mortonSource,
+  mortonDecode2, mortonEncode2Loop, mortonEncode2Table, mortonEncode3Loop, mortonSource,
   type MortonBitEvent, type MortonBit3Event, type MortonTableEvent,
 } from '../../core/zorder';
 import { record } from '../../core/trace';
 import { Cursor } from '../base/cursor';
 import { Canvas2D } from '../base/canvas2d';
-import { ThreeView } from '../base/three-view';
+import { lazy3d, type Lazy3d } from '../base/lazy-3d';
 import { el, binary } from '../base/dom';
 import { t } from '../base/i18n';
 import { EXERCISE_PARAMS, Exercise, type ExerciseValues, type Question } from '../kit/exercise';
@@ -23,7 +22,8 @@ import { StatePanel } from '../panels/state-panel';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
 import { COLORS, drawCurve, drawGrid, fillCell, outlineCell } from './draw';
-import { mortonPath, mortonPath3 } from './curves';
+import { mortonPath } from './curves';
+import type { RiddleCube } from './riddle3d';
 
 type RiddleEvent = MortonBitEvent | MortonTableEvent | MortonBit3Event;
 
@@ -56,8 +56,9 @@ class RiddleWidget implements Widget {
   private readonly state = new StatePanel(t('State', 'Состояние'));
   private readonly bitsBox = el('div', { class: 'bits', 'data-testid': 'riddle-bits' });
   private readonly picture2d: Canvas2D | null = null;
-  private readonly picture3d: ThreeView | null = null;
-  private readonly group3d = new THREE.Group();
+  /** In 3D: the cube, once three.js has loaded (until then "Loading 3D…" holds its place). */
+  private readonly loading3d: Lazy3d | null = null;
+  private cube: RiddleCube | null = null;
   private events: RiddleEvent[] = [];
   private a: number;
   private b: number;
@@ -82,10 +83,9 @@ class RiddleWidget implements Widget {
         'a op b: биты a занимают нечётное (старшее) место каждой пары, биты b — чётное.');
     let picture: HTMLElement;
     if (three) {
-      this.picture3d = new ThreeView(t('The cube of cells and the Z-curve up to the code', 'Куб ячеек и Z-кривая до кода'), 360);
-      this.picture3d.scene.add(this.group3d);
-      this.picture3d.frameBox(new THREE.Vector3(0, 0, 0), new THREE.Vector3(1, 1, 1));
-      picture = this.picture3d.element;
+      const label = t('The cube of cells and the Z-curve up to the code', 'Куб ячеек и Z-кривая до кода');
+      this.loading3d = lazy3d(360, () => import('./riddle3d'), ({ RiddleCube: Cube }) => this.open3d(new Cube(label, 360)));
+      picture = this.loading3d.place;
     } else {
       this.picture2d = new Canvas2D({ world: { minX: 0, minY: 0, maxX: 8, maxY: 8 }, label: t('The grid of cells and the Z-curve up to the code', 'Сетка ячеек и Z-кривая до кода'), height: 360 });
       this.picture2d.draw = (g, view) => this.draw2d(g, view);
@@ -135,7 +135,8 @@ class RiddleWidget implements Widget {
     this.stepper.dispose();
     this.exercise?.dispose();
     this.picture2d?.dispose();
-    this.picture3d?.dispose();
+    this.loading3d?.cancel();
+    this.cube?.dispose();
   }
 
   /** An operand field that refuses bad values with a message beside it and keeps the last good state. */
@@ -163,7 +164,7 @@ class RiddleWidget implements Widget {
     if (three) {
       this.bits = bitsFor(this.a, this.b, this.c);
       this.events = record<MortonBit3Event, number>((trace) => mortonEncode3Loop(this.b, this.a, this.c, trace, this.bits)).events;
-      this.build3d();
+      this.cube?.build(this.bits);
     } else {
       this.bits = bitsFor(this.a, this.b);
       const loop = record<MortonBitEvent, number>((trace) => mortonEncode2Loop(this.b, this.a, trace, this.bits)).events;
@@ -199,7 +200,7 @@ class RiddleWidget implements Widget {
       [t('code (decimal)', 'код (десятичный)'), code],
     ]);
     this.picture2d?.requestDraw();
-    this.update3d();
+    this.cube?.update(this.bits, this.codeNow(), this.a, this.b, this.c);
     this.ctx.onState?.({ a: this.a, b: this.b, c: this.c, step: this.cursor.index });
   }
 
@@ -286,54 +287,11 @@ class RiddleWidget implements Widget {
     return `x = ${cx}, y = ${cy}: z = ${code}`;
   }
 
-  private build3d(): void {
-    const view = this.picture3d;
-    if (!view) return;
-    view.clearGroup(this.group3d);
-    const order = Math.min(this.bits, 4);
-    const n = 2 ** order;
-    const cube = new THREE.LineSegments(
-      new THREE.EdgesGeometry(new THREE.BoxGeometry(1, 1, 1)),
-      new THREE.LineBasicMaterial({ color: 0x56627a }));
-    cube.position.set(0.5, 0.5, 0.5);
-    this.group3d.add(cube);
-    const path = mortonPath3(order);
-    const points = path.map(([x, y, z]) => new THREE.Vector3((x + 0.5) / n, (y + 0.5) / n, (z + 0.5) / n));
-    const faint = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({ color: 0x3a4458 }));
-    this.group3d.add(faint);
-    const solid = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({ color: 0xe8ecf3 }));
-    solid.name = 'solid';
-    this.group3d.add(solid);
-    const target = new THREE.Mesh(new THREE.BoxGeometry(1 / n, 1 / n, 1 / n), new THREE.MeshStandardMaterial({ color: 0xffb454, transparent: true, opacity: 0.8 }));
-    target.name = 'target';
-    this.group3d.add(target);
-    const current = new THREE.LineSegments(new THREE.EdgesGeometry(new THREE.BoxGeometry(1 / n, 1 / n, 1 / n)), new THREE.LineBasicMaterial({ color: 0xffffff }));
-    current.name = 'current';
-    this.group3d.add(current);
-  }
-
-  private update3d(): void {
-    const view = this.picture3d;
-    if (!view) return;
-    const order = Math.min(this.bits, 4);
-    const n = 2 ** order;
-    const code = this.codeNow();
-    const solid = this.group3d.getObjectByName('solid') as THREE.Line | undefined;
-    solid?.geometry.setDrawRange(0, Math.min(code, n ** 3 - 1) + 1);
-    const target = this.group3d.getObjectByName('target');
-    const inRange = this.a < n && this.b < n && this.c < n;
-    if (target) {
-      target.visible = inRange;
-      target.position.set((this.b + 0.5) / n, (this.a + 0.5) / n, (this.c + 0.5) / n);
-    }
-    const current = this.group3d.getObjectByName('current');
-    if (current) {
-      current.visible = code < n ** 3;
-      if (current.visible) {
-        const [x, y, z] = mortonDecode3(code);
-        current.position.set((x + 0.5) / n, (y + 0.5) / n, (z + 0.5) / n);
-      }
-    }
-    view.requestRender();
+  /** The 3D picture loaded (zorder/riddle3d.ts): the cube for the operands' bits, at the cursor's step. */
+  private open3d(cube: RiddleCube): HTMLElement {
+    this.cube = cube;
+    cube.build(this.bits);
+    this.show();
+    return cube.view.element;
   }
 }
