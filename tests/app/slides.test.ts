@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { readdirSync, readFileSync } from 'node:fs';
-import { parseLesson, splitSlides, splitSpoiler, widgetParams } from '../../src/app/lessons/slides';
+import { parseLesson, splitSlides, splitDeckWords, widgetParams } from '../../src/app/lessons/slides';
 import { segmentScene } from '../../src/core/bsp';
 
 describe('slide parsing', () => {
@@ -20,9 +20,10 @@ describe('slide parsing', () => {
     expect(Object.fromEntries(widgetParams('a=2 b=3'))).toEqual({ a: '2', b: '3' });
   });
 
-  it('takes the deck\'s spoiler flag off a widget\'s parameters', () => {
-    expect(splitSpoiler('a=2 b=3 spoiler')).toEqual({ params: 'a=2 b=3', spoiler: true });
-    expect(splitSpoiler('a=2  b=3')).toEqual({ params: 'a=2 b=3', spoiler: false });
+  it('takes the deck\'s words (spoiler, side) off a widget\'s parameters', () => {
+    expect(splitDeckWords('a=2 b=3 spoiler')).toEqual({ params: 'a=2 b=3', spoiler: true, side: false });
+    expect(splitDeckWords('a=2  b=3')).toEqual({ params: 'a=2 b=3', spoiler: false, side: false });
+    expect(splitDeckWords('side resolution=8 exercise=1')).toEqual({ params: 'resolution=8 exercise=1', spoiler: false, side: true });
   });
 });
 
@@ -62,10 +63,24 @@ describe('what the slides claim', () => {
     }
   });
 
+  it('every exercise answered on a picture stands beside it (side), so the picture keeps the slide\'s height', () => {
+    for (const lang of ['en', 'ru']) {
+      for (const file of readdirSync(`lessons/${lang}`).filter((f) => f.endsWith('.md'))) {
+        for (const slide of parseLesson(lang, file, readFileSync(`lessons/${lang}/${file}`, 'utf8')).slides) {
+          // The riddle's "picture" is its rows of bits, in large type; the memory widget's is the tree and the strip
+          // of cache lines, which need the slide's whole width: neither stands beside its exercise.
+          for (const w of slide.widgets.filter((w) => /\bexercise=1\b/.test(w.params) && w.name !== 'zorder-riddle' && w.name !== 'layout-memory')) {
+            expect(splitDeckWords(w.params).side, `${lang}/${file}: ${slide.title}`).toBe(true);
+          }
+        }
+      }
+    }
+  });
+
   it('the riddle is a spoiler in both languages, and no notes say "t_split < 0 → near only" any more', () => {
     for (const lang of ['en', 'ru']) {
       const zorder = parseLesson(lang, '08-zorder', readFileSync(`lessons/${lang}/08-zorder.md`, 'utf8'));
-      expect(splitSpoiler(zorder.slides[1].widgets[0].params).spoiler, lang).toBe(true);
+      expect(splitDeckWords(zorder.slides[1].widgets[0].params).spoiler, lang).toBe(true);
       const kd = readFileSync(`lessons/${lang}/03-kdtree.md`, 'utf8');
       expect(kd, lang).not.toMatch(/t_\{split\} < 0\$\)/);
     }

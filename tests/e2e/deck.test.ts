@@ -3,6 +3,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { closeBrowser, getBrowser, open, ready, url } from './helpers';
 import { parseLesson } from '../../src/app/lessons/slides';
+import { READABLE_FIT } from '../../src/app/lessons/fit';
 
 afterAll(closeBrowser);
 
@@ -45,6 +46,18 @@ describe('the lesson deck', () => {
           // The notes are never on the projected window.
           expect(await page.locator('[data-testid="speaker-notes"]').count(), where).toBe(0);
           expect(await scrolls(page), where).toEqual({ docDown: 0, docSideways: 0, slideDown: 0, slideSideways: 0 });
+          // It fits without shrinking the text below what the back row reads, and a picture beside
+          // its exercise (the `side` layout) keeps at least 60 % of the slide's height.
+          const { fit, sidePictures } = await page.evaluate(() => {
+            const slide = document.querySelector<HTMLElement>('[data-testid="slide"]')!;
+            const pictures = [...slide.querySelectorAll<HTMLElement>('.widget-slot.side .canvas-wrap')];
+            return {
+              fit: Number(slide.style.getPropertyValue('--fit') || 1),
+              sidePictures: pictures.map((wrap) => wrap.getBoundingClientRect().height / slide.clientHeight),
+            };
+          });
+          expect(fit, where).toBeGreaterThanOrEqual(READABLE_FIT);
+          for (const share of sidePictures) expect(share, where).toBeGreaterThanOrEqual(0.6);
         }
       }
       expect(errors).toEqual([]);
@@ -67,7 +80,7 @@ describe('the lesson deck', () => {
     await page.close();
   });
 
-  it('a click anywhere in a widget gives it the arrows, with a ring; Esc gives them back to the deck', async () => {
+  it('a click anywhere in a widget gives it the arrows and jump letters, with a ring; Esc gives them back; S N C stay the deck\'s', async () => {
     const { page } = await open('#/lessons/en/08-zorder/2', { width: 1280, height: 720 });
     await slideReady(page, 2);
     const widget = page.locator('.slide .widget[data-widget="zorder-riddle"]');
@@ -84,6 +97,21 @@ describe('the lesson deck', () => {
     expect(await widget.evaluate((w) => w.matches(':focus-within'))).toBe(false);
     await page.keyboard.press('ArrowRight');
     await page.waitForFunction(() => window.location.hash === '#/lessons/en/08-zorder/3');
+
+    // While a widget has the keys, S, N and C stay the deck's: in a deck the grid's "next cell" is G, as its button says.
+    await page.evaluate(() => { window.location.hash = '#/lessons/en/06-grid/3'; });
+    await slideReady(page, 3);
+    const grid = page.locator('.slide .widget[data-widget="grid-dda"]');
+    await expect(grid.getByTestId('step-next-cell').getAttribute('title')).resolves.toBe('Next cell (G)');
+    await grid.getByTestId('step-caption').click();
+    await page.keyboard.press('g');
+    await ready(page);
+    const atCell = await grid.getByTestId('step-position').innerText();
+    expect(atCell).not.toMatch(/^0 \//);
+    await page.keyboard.press('c');
+    await expect(page.getByTestId('class-toggle').getAttribute('aria-pressed')).resolves.toBe('true');
+    await expect(grid.getByTestId('step-position').innerText()).resolves.toBe(atCell);
+    expect(await grid.evaluate((w) => w.matches(':focus-within'))).toBe(true);
     await page.close();
   });
 
@@ -108,7 +136,7 @@ describe('the lesson deck', () => {
     await page.close();
   });
 
-  it('the presenter window (S) shows notes, next slide and timer, and follows slides and steps both ways', async () => {
+  it('the presenter window (S) shows notes, next slide and timer, and follows slides, steps, reveals and the ray both ways', async () => {
     const browser = await getBrowser();
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     try {
@@ -143,6 +171,41 @@ describe('the lesson deck', () => {
       await slideReady(projector, 3);
       await projector.keyboard.press('ArrowLeft');
       await presenter.waitForFunction(() => window.location.hash === '#/lessons/en/08-zorder/2?presenter=1');
+      await slideReady(presenter, 2);
+
+      // Class mode on the projected window: the presenter's window (which shows the answer) offers
+      // "Reveal to the class", and revealing it there shows it on the projected window.
+      await slideReady(projector, 2);
+      await projector.keyboard.press('c');
+      const hidden = (page: Page) => page.locator('.slide .widget[data-widget="zorder-riddle"]').evaluate((w) => getComputedStyle(w).visibility);
+      expect(await hidden(projector)).toBe('hidden');
+      expect(await hidden(presenter)).toBe('visible');
+      const toClass = presenter.locator('.slide .widget-slot.spoiler').getByTestId('reveal');
+      await toClass.waitFor({ state: 'visible' });
+      await expect(toClass.innerText()).resolves.toBe('Reveal to the class');
+      await toClass.click();
+      await projector.waitForFunction(() => document.querySelector('.slide .widget-slot.spoiler')?.classList.contains('revealed'));
+      expect(await hidden(projector)).toBe('visible');
+      expect(await toClass.count()).toBe(0);
+
+      // The ray: moved by the keys on the projected window's picture, the presenter's widget gets the same ray.
+      await projector.keyboard.press('c');
+      await projector.evaluate(() => { window.location.hash = '#/lessons/en/06-grid/3'; });
+      await slideReady(projector, 3);
+      await presenter.waitForFunction(() => window.location.hash === '#/lessons/en/06-grid/3?presenter=1');
+      await slideReady(presenter, 3);
+      const rayOf = (page: Page) => page.locator('.slide .widget[data-widget="grid-dda"]').evaluate((w) =>
+        ['ox', 'oy', 'dx', 'dy'].map((name) => w.querySelector<HTMLInputElement>(`[data-testid="ray-${name}"]`)!.value).join(' '));
+      const before = await rayOf(projector);
+      await projector.locator('.slide canvas.view2d').focus();
+      await projector.keyboard.press('ArrowRight');
+      await projector.keyboard.press('Shift+ArrowUp');
+      await ready(projector);
+      const moved = await rayOf(projector);
+      expect(moved).not.toBe(before);
+      await presenter.waitForFunction((ray) => ['ox', 'oy', 'dx', 'dy']
+        .map((name) => document.querySelector<HTMLInputElement>(`.slide [data-testid="ray-${name}"]`)!.value).join(' ') === ray, moved);
+      await ready(presenter);
     } finally {
       await context.close();
     }

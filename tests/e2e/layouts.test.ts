@@ -150,19 +150,61 @@ describe('the layouts page', () => {
   });
 
   for (const lang of ['en', 'ru']) {
-    it(`lesson 09 (${lang}): every slide opens, its widgets run, no console errors`, async () => {
+    it(`lesson 09 (${lang}): every slide opens, its widgets run, no console errors; its exercise is graded by the cache`, async () => {
       const { page, errors } = await open(`#/lessons/${lang}/09-layouts/1`);
+      await page.waitForFunction(() => document.querySelector('[data-testid="slide-number"]')?.textContent?.startsWith('1 /'));
+      const count = Number((await page.getByTestId('slide-number').innerText()).split('/')[1]);
       const widgets = new Set<string>();
-      for (let slide = 1; slide <= 14; slide++) {
+      let exercises = 0;
+      for (let slide = 1; slide <= count; slide++) {
         // The slide the last PageDown turned to, mounted and drawn.
         await page.waitForFunction((n) => document.querySelector('[data-testid="slide-number"]')?.textContent?.startsWith(`${n} /`), slide);
         await ready(page);
         for (const w of await page.locator('[data-widget]').evaluateAll((els) => els.map((e) => e.getAttribute('data-widget')!))) widgets.add(w);
+        if (await page.locator('.slide [data-testid="exercise"]').count()) {
+          await hitOrMiss(page, lang);
+          exercises++;
+        }
         await page.keyboard.press('PageDown');
       }
       expect([...widgets].sort()).toEqual(['layout-memory', 'layout-zorder']);
+      expect(exercises).toBe(1);
       expect(errors).toEqual([]);
       await page.close();
     });
   }
 });
+
+/**
+ * The lesson's "hit or miss?" exercise: one answer right, one wrong. The truth is read off the
+ * memory strip after the step (a line drawn as a miss), not from the exercise; the explanation
+ * must be that step's caption.
+ */
+async function hitOrMiss(page: Page, lang: string): Promise<void> {
+  const widget = page.locator('.slide .widget[data-widget="layout-memory"]');
+  const exercise = widget.getByTestId('exercise');
+  const next = async () => {
+    await widget.getByTestId('step-forward').click();
+    await ready(page);
+    const seen = { answer: await widget.locator('.mem-line.miss').count() > 0 ? 'miss' : 'hit', caption: await widget.getByTestId('step-caption').innerText() };
+    await widget.getByTestId('step-back').click();
+    await ready(page);
+    return seen;
+  };
+  await expect(exercise.getByTestId('exercise-prompt').innerText()).resolves.toMatch(lang === 'en' ? /reads node \d+/ : /читает узел \d+/);
+  const first = await next();
+  await exercise.getByTestId(`exercise-choice-${first.answer}`).click();
+  const verdict = exercise.getByTestId('exercise-verdict');
+  await expect(verdict.getAttribute('data-grade')).resolves.toBe('right');
+  await expect(verdict.innerText()).resolves.toContain(first.caption);
+  await exercise.getByTestId('exercise-next').click();
+  await ready(page);
+  const second = await next();
+  await exercise.getByTestId(`exercise-choice-${second.answer === 'hit' ? 'miss' : 'hit'}`).click();
+  await expect(verdict.getAttribute('data-grade')).resolves.toBe('wrong');
+  await expect(verdict.innerText()).resolves.toMatch(lang === 'en' ? /^Not this one/ : /^Не так/);
+  await expect(verdict.innerText()).resolves.toContain(second.caption);
+  await expect(exercise.getByTestId('exercise-tally').innerText()).resolves.toContain(lang === 'en' ? '1 right of 2' : 'верно 1 из 2');
+  // Esc gives the keys back to the deck, so that PageDown turns the slide again.
+  await page.keyboard.press('Escape');
+}

@@ -11,21 +11,24 @@
  * projected window.
  *
  * Keys: → / PageDown / space and ← / PageUp turn slides, Home / End; a click in
- * a widget gives it the arrows until Esc (keys.ts); S opens the presenter
- * window; C toggles class mode (`?class=1`), which hides the answers on a slide
- * (a widget marked `spoiler`, a paragraph starting "Answer:") behind "Reveal".
+ * a widget gives it the arrows and its jump letters until Esc (keys.ts); S opens
+ * the presenter window; C toggles class mode (`?class=1`), which hides the answers
+ * on a slide (a widget marked `spoiler`, a paragraph starting "Answer:") behind
+ * "Reveal". S, N and C stay the deck's while a widget has the keys: in a deck the
+ * widgets jump to the next node, split and cell with E, T and G (kit/events.ts).
  * The EN/RU switch keeps the slide number.
  */
 import { el } from '../../views/base/dom';
 import { lang, setLang, t, onLangChange } from '../../views/base/i18n';
 import { createWidget, type Widget } from '../../views/widget';
+import { enterDeck } from '../../views/kit/events';
 import { formatHash, parseHash, replaceHash } from '../router';
 import { lesson, LECTURE_SECTIONS } from './catalog';
 import { fitSlide } from './fit';
 import { takeKeysOnClick } from './keys';
 import { renderMarkdown } from './render';
-import { splitSpoiler, widgetParams, type Slide } from './slides';
-import { arrivedByMessage, DeckChannel, follow, seekWidget, slideKey, type DeckMessage } from './sync';
+import { splitDeckWords, widgetParams, type Slide } from './slides';
+import { aimWidget, arrivedByMessage, DeckChannel, follow, rayOf, seekWidget, slideKey, type DeckMessage, type RayLink } from './sync';
 import type { Page } from '../pages/page';
 
 export function deckIndexPage(): Page {
@@ -46,14 +49,14 @@ export function deckIndexPage(): Page {
     el('p', {}, t('The lecture "Spatial partitioning structures" (V. A. Frolov, Graphics & Media Lab, MSU), section by section, with live widgets where the lecture had pictures.',
       'Лекция «Структуры пространственного разбиения» (В. А. Фролов, лаборатория компьютерной графики и мультимедиа ВМК МГУ) по разделам, с живыми виджетами вместо картинок.')),
     el('p', { 'data-testid': 'deck-help' }, t(
-      '← → turn the slides. Click a widget to give it the arrow keys (a ring shows it has them); Esc gives them back. S opens the presenter window: the speaker\'s notes, the next slide and a timer, kept in step with this one. The notes are only there, never on the projected slide (N no longer shows them). C is class mode: answers stay hidden until you reveal them.',
-      '← → листают слайды. Щелчок по виджету отдаёт ему стрелки (рамка показывает, у кого они); Esc возвращает их слайдам. S открывает окно лектора: заметки, следующий слайд и таймер, синхронно с этим окном. Заметки только там, на проецируемом слайде их нет (N их больше не показывает). C — режим занятия: ответы скрыты, пока вы их не откроете.')),
+      '← → turn the slides. Click a widget to give it the arrow keys (a ring shows it has them); Esc gives them back. S opens the presenter window: the speaker\'s notes, the next slide and a timer, kept in step with this one. The notes are only there, never on the projected slide (N no longer shows them). C is class mode: answers stay hidden until you reveal them, in either window. S, N and C stay the deck\'s while a widget has the keys: there its jumps to the next node, split and cell are E, T and G.',
+      '← → листают слайды. Щелчок по виджету отдаёт ему стрелки (рамка показывает, у кого они); Esc возвращает их слайдам. S открывает окно лектора: заметки, следующий слайд и таймер, синхронно с этим окном. Заметки только там, на проецируемом слайде их нет (N их больше не показывает). C — режим занятия: ответы скрыты, пока вы их не откроете (в любом из двух окон). S, N и C остаются за слайдами, даже когда клавиши у виджета: переходы к следующему узлу, разрезу и ячейке там — E, T и G.')),
     list);
   return { element, dispose: off };
 }
 
 /** A slide's Markdown as an article, widget slots filled; spoilers (a `spoiler` widget, an "Answer:" paragraph) marked. */
-function slideArticle(slide: Slide, onStep: (widget: number, step: number) => void): { article: HTMLElement; widgets: Widget[] } {
+function slideArticle(slide: Slide, onState: (widget: number, values: Record<string, string | number | boolean>) => void): { article: HTMLElement; widgets: Widget[] } {
   const widgets: Widget[] = [];
   const article = el('article', { class: 'slide', 'data-testid': 'slide', tabindex: -1 });
   article.innerHTML = renderMarkdown(slide.body);
@@ -71,13 +74,14 @@ function slideArticle(slide: Slide, onStep: (widget: number, step: number) => vo
   }
   for (const slot of article.querySelectorAll<HTMLElement>('.widget-slot')) {
     const name = slot.dataset.widget ?? '';
-    const { params, spoiler } = splitSpoiler(slot.dataset.params ?? '');
+    const { params, spoiler, side } = splitDeckWords(slot.dataset.params ?? '');
     if (spoiler) slot.classList.add('spoiler');
+    if (side) slot.classList.add('side');
     const index = widgets.length;
     try {
       const { widget, notes: widgetNotes } = createWidget(name, widgetParams(params), {
         keyboard: 'focus', view: name === 'zorder-cube' ? '3d' : '2d',
-        onState: (values) => { if (typeof values.step === 'number') onStep(index, values.step); },
+        onState: (values) => onState(index, values),
       });
       widgets.push(widget);
       slot.append(widget.element);
@@ -113,6 +117,8 @@ function clock(start: number): string {
 }
 /** The presenter's timer runs from the moment the presenter window opened, across slides (kept per window). */
 let timerStart = Date.now();
+/** The presenter's window remembers, across its slides, whether the projected one is in class mode. */
+let peerInClassMode = false;
 
 export function deckPage(langCode: string, id: string, slideText: string | undefined, notes: (text: string) => void): Page {
   if (langCode !== 'en' && langCode !== 'ru') {
@@ -130,6 +136,8 @@ export function deckPage(langCode: string, id: string, slideText: string | undef
     if (slideText !== undefined) notes(t(`Slide ${slideText} does not exist (1..${current.slides.length}); showing slide 1.`, `Слайда ${slideText} нет (1..${current.slides.length}); показываю слайд 1.`));
     index = 1;
   }
+  // While the deck is shown, the widgets' jump letters leave S, N and C to it.
+  const leaveDeck = enterDeck();
   const flags = parseHash(window.location.hash).params;
   const presenter = flags.get('presenter') === '1';
   let classMode = !presenter && flags.get('class') === '1';
@@ -137,27 +145,53 @@ export function deckPage(langCode: string, id: string, slideText: string | undef
   const hashFor = (l: string, n: number) => formatHash(['lessons', l, id, String(n)], query());
   const key = slideKey(langCode, id, index);
 
-  // The channel: follow the other window's slide and steps; tell it ours.
+  // The channel: follow the other window's slide, steps, rays and reveals; tell it ours.
   let mounting = true;
   let applying = false;
   const steps = new Map<number, number>();
+  const rays = new Map<number, string>();
+  const here = (m: { lang: string; id: string; n: number }) => slideKey(m.lang, m.id, m.n) === key;
   const channel = new DeckChannel((message: DeckMessage) => {
     if (message.type === 'hello') {
       channel.post({ type: 'slide', lang: langCode, id, n: index });
+      if (!presenter) channel.post({ type: 'class', on: classMode });
       for (const [widget, step] of steps) channel.post({ type: 'step', lang: langCode, id, n: index, widget, step });
+      for (const [widget, ray] of rays) channel.post({ type: 'ray', lang: langCode, id, n: index, widget, ray: JSON.parse(ray) as RayLink });
+      spoilers.forEach((spoiler, i) => { if (spoiler.classList.contains('revealed')) channel.post({ type: 'reveal', lang: langCode, id, n: index, spoiler: i }); });
     } else if (message.type === 'slide') {
       const other = slideKey(message.lang, message.id, message.n);
       if (other === key) return;
       follow(other);
       window.location.hash = formatHash(['lessons', message.lang, message.id, String(message.n)], query());
-    } else if (message.type === 'step' && slideKey(message.lang, message.id, message.n) === key) {
+    } else if (message.type === 'step' && here(message)) {
       const root = widgets[message.widget]?.element;
       if (!root || steps.get(message.widget) === message.step) return;
       applying = true;
       try { seekWidget(root, message.step); } finally { applying = false; }
+    } else if (message.type === 'ray' && here(message)) {
+      const root = widgets[message.widget]?.element;
+      const ray = JSON.stringify(message.ray);
+      if (!root || rays.get(message.widget) === ray) return;
+      // Remembered before it is applied: the widget reports it back (perhaps a frame later) and must not send it again.
+      rays.set(message.widget, ray);
+      applying = true;
+      try { aimWidget(root, message.ray); } finally { applying = false; }
+    } else if (message.type === 'reveal' && here(message)) {
+      reveal(message.spoiler, false);
+    } else if (message.type === 'class' && presenter) {
+      peerInClassMode = message.on;
+      section.classList.toggle('class-peer', message.on);
     }
   });
-  const onStep = (widget: number, step: number) => {
+  const onState = (widget: number, values: Record<string, string | number | boolean>) => {
+    const ray = rayOf(values);
+    if (ray) {
+      const text = JSON.stringify(ray), before = rays.get(widget);
+      rays.set(widget, text);
+      if (!mounting && !applying && before !== undefined && before !== text) channel.post({ type: 'ray', lang: langCode, id, n: index, widget, ray });
+    }
+    if (typeof values.step !== 'number') return;
+    const step = values.step;
     const before = steps.get(widget);
     steps.set(widget, step);
     if (mounting || applying || before === step) return;
@@ -165,10 +199,11 @@ export function deckPage(langCode: string, id: string, slideText: string | undef
   };
 
   const slide = current.slides[index - 1];
-  const { article: content, widgets } = slideArticle(slide, onStep);
+  const { article: content, widgets } = slideArticle(slide, onState);
   mounting = false;
   if (!arrivedByMessage(key)) channel.post({ type: 'slide', lang: langCode, id, n: index });
   if (presenter) channel.post({ type: 'hello' });
+  else channel.post({ type: 'class', on: classMode });
 
   const go = (n: number) => {
     const target = Math.min(current.slides.length, Math.max(1, n));
@@ -184,7 +219,7 @@ export function deckPage(langCode: string, id: string, slideText: string | undef
     b.addEventListener('click', action);
     return b;
   };
-  const section = el('section', { class: `page deck compact${presenter ? ' presenter' : ''}${classMode ? ' class-mode' : ''}` });
+  const section = el('section', { class: `page deck compact${presenter ? ' presenter' : ''}${classMode ? ' class-mode' : ''}${presenter && peerInClassMode ? ' class-peer' : ''}` });
   const hasPanels = content.querySelector('.widget .code-panel, .widget .state-panel') !== null;
   const panelsButton = button('panels-toggle', t('Show or hide the widget\'s code and state panels', 'Показать или скрыть код и состояние виджета'),
     t('Code', 'Код'), () => togglePanels(), { 'aria-pressed': 'false', hidden: !hasPanels });
@@ -210,30 +245,40 @@ export function deckPage(langCode: string, id: string, slideText: string | undef
     section.classList.toggle('class-mode', classMode);
     classButton.setAttribute('aria-pressed', String(classMode));
     replaceHash(hashFor(langCode, index));
+    channel.post({ type: 'class', on: classMode });
   };
-  // A spoiler shows a "Reveal" button over itself in class mode; revealed, it stays shown on this slide.
-  for (const spoiler of content.querySelectorAll<HTMLElement>('.spoiler')) {
-    const reveal = button('reveal', t('Show the answer to the class', 'Показать ответ классу'), t('Reveal', 'Показать ответ'), () => {
-      spoiler.classList.add('revealed');
-      reveal.remove();
-    }, { class: 'reveal' });
-    spoiler.prepend(reveal);
-  }
+  // A spoiler shows a "Reveal" button over itself in class mode; revealed, it stays shown on this slide,
+  // in both windows. The presenter's window shows the answers to the lecturer, and, while the projected
+  // window is in class mode, a "Reveal to the class" button on each answer the class has not seen yet.
+  const spoilers = [...content.querySelectorAll<HTMLElement>('.spoiler')];
+  const reveal = (i: number, tell: boolean) => {
+    const spoiler = spoilers[i];
+    if (!spoiler || spoiler.classList.contains('revealed')) return;
+    spoiler.classList.add('revealed');
+    spoiler.querySelector(':scope > .reveal')?.remove();
+    if (tell) channel.post({ type: 'reveal', lang: langCode, id, n: index, spoiler: i });
+  };
+  spoilers.forEach((spoiler, i) => {
+    spoiler.prepend(presenter
+      ? button('reveal', t('Show this answer on the projected window', 'Показать этот ответ в проецируемом окне'), t('Reveal to the class', 'Показать классу'), () => reveal(i, true), { class: 'reveal' })
+      : button('reveal', t('Show the answer to the class', 'Показать ответ классу'), t('Reveal', 'Показать ответ'), () => reveal(i, true), { class: 'reveal' }));
+  });
 
   const keyOffs = widgets.map((w) => takeKeysOnClick(w.element, content));
   const onKey = (event: KeyboardEvent) => {
     const target = event.target as HTMLElement | null;
-    if (event.ctrlKey || event.metaKey || event.altKey) return;
-    if (target?.closest('.widget') || /^(INPUT|TEXTAREA|SELECT)$/.test(target?.tagName ?? '')) return;
-    if (target?.tagName === 'BUTTON' && (event.key === ' ' || event.key === 'Enter')) return;
-    if (event.key === 'ArrowRight' || event.key === 'PageDown' || event.key === ' ') go(index + 1);
+    if (event.ctrlKey || event.metaKey || event.altKey || event.shiftKey && /^Key/.test(event.code)) return;
+    if (/^(INPUT|TEXTAREA|SELECT)$/.test(target?.tagName ?? '')) return;
+    // Letters by their key's place (event.code), so that S, C and N work with a Russian layout too.
+    // They stay the deck's while a widget has the keys: inside a deck its jumps use other letters (kit/events.ts).
+    if (event.code === 'KeyS') openPresenter();
+    else if (event.code === 'KeyC' && !presenter) toggleClass();
+    else if (event.code === 'KeyN' && !presenter) hint.textContent = t('The notes are in the presenter window (S).', 'Заметки — в окне лектора (S).');
+    else if (target?.closest('.widget') || target?.tagName === 'BUTTON' && (event.key === ' ' || event.key === 'Enter')) return;
+    else if (event.key === 'ArrowRight' || event.key === 'PageDown' || event.key === ' ') go(index + 1);
     else if (event.key === 'ArrowLeft' || event.key === 'PageUp') go(index - 1);
     else if (event.key === 'Home') go(1);
     else if (event.key === 'End') go(current.slides.length);
-    // Letters by their key's place (event.code), so that S, C and N work with a Russian layout too.
-    else if (event.code === 'KeyS') openPresenter();
-    else if (event.code === 'KeyC' && !presenter) toggleClass();
-    else if (event.code === 'KeyN' && !presenter) hint.textContent = t('The notes are in the presenter window (S).', 'Заметки — в окне лектора (S).');
     else return;
     event.preventDefault();
   };
@@ -275,6 +320,7 @@ export function deckPage(langCode: string, id: string, slideText: string | undef
     element: section,
     dispose() {
       document.removeEventListener('keydown', onKey);
+      leaveDeck();
       document.documentElement.classList.remove('deck-screen');
       resize.disconnect();
       if (tick) clearInterval(tick);

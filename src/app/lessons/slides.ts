@@ -83,11 +83,13 @@ export function widgetParams(text: string): URLSearchParams {
 }
 
 /**
- * A widget block's parameters without the deck's own `spoiler` flag, which marks a
- * widget that gives an answer away (class mode hides it until revealed).
+ * A widget block's parameters without the deck's own words, which are not the widget's:
+ * `spoiler` marks a widget that gives an answer away (class mode hides it until revealed);
+ * `side` lays the widget out beside its picture: the picture on the left, its lead, fields,
+ * stepper, caption and exercise on the right, so the picture keeps the slide's height.
  */
-export function splitSpoiler(text: string): { params: string; spoiler: boolean } {
+export function splitDeckWords(text: string): { params: string; spoiler: boolean; side: boolean } {
   const words = text.split(/\s+/).filter(Boolean);
-  const kept = words.filter((w) => w !== 'spoiler');
-  return { params: kept.join(' '), spoiler: kept.length !== words.length };
+  const kept = words.filter((w) => w !== 'spoiler' && w !== 'side');
+  return { params: kept.join(' '), spoiler: words.includes('spoiler'), side: words.includes('side') };
 }

@@ -4,6 +4,8 @@
  * by node: the lines it reads light up, green when the cache has them, red
  * when they miss. Pick the layout and the cache size and watch the misses
  * change; the table under it runs every layout on the same tree and cache.
+ * With `exercise=1` it asks, before each read, whether the read will hit the
+ * cache or miss, graded by the cache's replay of the walk (kit/exercise.ts).
  * 2D: a kd-tree over boxes, a BVH over walls, a search tree over keys.
  * 3D: the kd-tree or BVH of a mesh, the visited boxes coloured by line.
  */
@@ -27,6 +29,7 @@ import { CodePanel } from '../panels/code-panel';
 import { StatePanel } from '../panels/state-panel';
 import { Stepper } from '../panels/stepper';
 import { defineWidget, type Widget, type WidgetContext } from '../widget';
+import { EXERCISE_PARAMS, Exercise, type Question } from '../kit/exercise';
 import type { MeshName } from '../base/meshes';
 import { drawBoxes2, drawSplit, drawWalls, fillBox, kdCells, type KdCell } from './scene2d';
 import { MemoryStrip, lineColor } from './memory-strip';
@@ -53,6 +56,7 @@ export const memoryWidget = defineWidget({
     mesh: { kind: 'enum', default: 'torus', values: ['torus', 'teapot', 'bunny'] },
     key: { kind: 'int', default: -1, min: -1, max: 99 },
     ...RAY_LINK_PARAMS,
+    ...EXERCISE_PARAMS,
     step: { kind: 'int', default: 0, min: 0, max: 1 << 20 },
   },
   create(values, ctx) {
@@ -63,6 +67,7 @@ export const memoryWidget = defineWidget({
 interface Values {
   tree: string; layout: string; lines: number; ways: number; count: number; seed: number; mesh: string; key: number;
   ox: number; oy: number; oz: number; dx: number; dy: number; dz: number; step: number;
+  exercise: boolean; class: boolean;
 }
 
 const SOURCES: Record<TreeChoice, [string, string]> = {
@@ -83,6 +88,8 @@ class MemoryWidget implements Widget {
   private readonly table = el('table', { class: 'layout-table', 'data-testid': 'layout-table' });
   private readonly tableNote = el('p', { class: 'muted layout-table-note' });
   private readonly error = el('p', { class: 'field-error', role: 'alert' });
+  /** With exercise=1: "hit or miss?" before each read of the walk. */
+  private readonly exercise: Exercise | null = null;
   private view2d: Canvas2D | null = null;
   private view3d: ThreeView | null = null;
   private readonly group = new THREE.Group();
@@ -125,6 +132,11 @@ class MemoryWidget implements Widget {
       picture = this.view2d.element;
     }
     this.stepper = new Stepper(this.cursor, { keyboard: ctx.keyboard });
+    if (v.exercise) {
+      this.exercise = new Exercise('layout-memory', this.cursor, {
+        ask: (index) => this.question(index), explain: (index) => this.captionAt(index + 1),
+      }, v.class);
+    }
     this.element = el('div', { class: 'widget layout-memory', 'data-widget': 'layout-memory' },
       el('p', { class: 'widget-lead' }, this.is3d
         ? t('Click the model to shoot a ray. Each node is drawn in the colour of its cache line; step the walk and watch which lines it reads, and which of them miss.', 'Щёлкните по модели, чтобы пустить луч. Каждый узел окрашен в цвет своей строки кэша; шагайте по обходу и смотрите, какие строки он читает и какие из них промахиваются.')
@@ -133,15 +145,19 @@ class MemoryWidget implements Widget {
       this.split = el('div', { class: 'split-view layout-split' }, picture, el('div', { class: 'side' }, this.tree.element)),
       this.strip.element,
       this.stepper.element,
+      this.exercise?.element ?? null,
       el('div', { class: 'panels' }, this.codeSlot, this.state.element),
       el('section', { class: 'layout-compare' }, el('header', { class: 'panel-title' }, t('Every layout of this tree, with this cache', 'Все раскладки этого дерева при этом кэше')), this.table, this.tableNote));
     if (ctx.keyboard === 'focus') this.element.tabIndex = 0;
     this.cursor.onChange(() => this.show());
     this.rebuild(false);
     this.cursor.seek(v.step);
+    if (this.exercise && v.step === 0) this.exercise.toFirstQuestion();
+    this.exercise?.show();
   }
 
   dispose(): void {
+    this.exercise?.dispose();
     this.cursor.dispose();
     this.stepper.dispose();
     this.view2d?.dispose();
@@ -271,8 +287,8 @@ class MemoryWidget implements Widget {
     ]);
     // The last step says the walk's result in the lesson's measure: misses of all the lines read.
     const last = r && this.cursor.index === this.cursor.length && this.cursor.length > 0;
-    this.stepper.caption(last ? `${this.caption(now)} ${t(`Done: ${r.misses} miss(es) in ${r.accesses} line read(s) with the ${this.layout.name} layout.`,
-      `Готово: промахов ${r.misses} на ${r.accesses} чтений строк в раскладке ${this.layout.name}.`)}` : this.caption(now));
+    this.stepper.caption(last ? `${this.captionAt(this.cursor.index)} ${t(`Done: ${r.misses} miss(es) in ${r.accesses} line read(s) with the ${this.layout.name} layout.`,
+      `Готово: промахов ${r.misses} на ${r.accesses} чтений строк в раскладке ${this.layout.name}.`)}` : this.captionAt(this.cursor.index));
     this.view2d?.requestDraw();
     this.update3d(visited, currentNode);
     const [ox, oy, oz] = this.ray.origin, [dx, dy, dz] = this.ray.direction;
@@ -291,7 +307,34 @@ class MemoryWidget implements Widget {
     return String(node);
   }
 
-  private caption(now: { step: WalkStep; replay: ReplayStep } | null): string {
+  /**
+   * The exercise's question before step `index` of the walk: the node it reads next, and whether
+   * that read will find its lines in the cache. The answer is the cache's own replay of the walk.
+   * Not asked before the first read (the cache is still empty: it can only miss) nor at a step that reads nothing.
+   */
+  private question(index: number): Question | null {
+    const step = this.steps[index], replayed = this.replayed[index];
+    if (!step || !replayed || step.event.node < 0 || index === 0 || this.replayed[index - 1].accesses === 0) return null;
+    const lines = uniqueLines(replayed.lines);
+    if (lines.length === 0) return null;
+    const node = step.event.node;
+    return {
+      prompt: lines.length > 1
+        ? t(`Next the walk reads node ${node} and what it points to (${lines.length} lines). Find them by their colour: are they all in the cache already?`,
+          `Дальше обход читает узел ${node} и то, на что он ссылается (строк: ${lines.length}). Найдите их по цвету: все ли они уже в кэше?`)
+        : t(`Next the walk reads node ${node}. Find its line by its colour: is that line in the cache already?`,
+          `Дальше обход читает узел ${node}. Найдите его строку по цвету: она уже в кэше?`),
+      choices: [
+        { id: 'hit', label: t('in the cache: a hit', 'в кэше: попадание') },
+        { id: 'miss', label: t('not in the cache: a miss, the line is loaded', 'не в кэше: промах, строка загружается') },
+      ],
+      answer: lines.some((l) => l.level > 0) ? 'miss' : 'hit',
+    };
+  }
+
+  /** The caption at a position of the timeline (0: before the walk; p: after step p - 1). */
+  private captionAt(position: number): string {
+    const now = position === 0 || position > this.steps.length ? null : { step: this.steps[position - 1], replay: this.replayed[position - 1] };
     if (!now) {
       return this.scene.kind === 'bst'
         ? t(`Look up key ${this.key}. Press → to read the root.`, `Ищем ключ ${this.key}. Нажмите →, чтобы прочитать корень.`)
@@ -301,7 +344,7 @@ class MemoryWidget implements Widget {
     const action = this.actionText(e);
     const lines = uniqueLines(now.replay.lines);
     if (lines.length === 0) return `${action} ${t('No memory read in this step.', 'На этом шаге память не читается.')}`;
-    const i = this.cursor.index - 1;
+    const i = position - 1;
     const before = i > 0 ? this.replayed[i - 1].cached : new Set<number>();
     const evicted = [...before].filter((l) => !now.replay.cached.has(l));
     const parts = lines.map((l) => (l.level === 0 ? t(`line #${l.line} was in the cache`, `строка #${l.line} уже в кэше`) : t(`line #${l.line} missed and was loaded`, `строка #${l.line} — промах, загружена`)));
