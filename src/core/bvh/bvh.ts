@@ -69,6 +69,15 @@ export interface BvhMeshData {
   triangleData?: Float64Array;
 }
 
+/** The counters as a new object (what counters() returns), and back to zero: BVH and the workers' SharedBvh keep theirs alike. */
+export function copyCounters(c: QueryCounters): QueryCounters {
+  return { nodesVisited: c.nodesVisited, boxesTested: c.boxesTested, trianglesTested: c.trianglesTested };
+}
+
+export function zeroCounters(c: QueryCounters): void {
+  c.nodesVisited = 0; c.boxesTested = 0; c.trianglesTested = 0;
+}
+
 export class BVH implements RayAccelerator, BvhMeshData {
   readonly nodes: BvhNodes;
   readonly positions: Float32Array | Float64Array;
@@ -152,13 +161,11 @@ export class BVH implements RayAccelerator, BvhMeshData {
 
   /** The work of every query since the build or the last resetCounters(). */
   counters(): QueryCounters {
-    const c = this.queryCounters;
-    return { nodesVisited: c.nodesVisited, boxesTested: c.boxesTested, trianglesTested: c.trianglesTested };
+    return copyCounters(this.queryCounters);
   }
 
   resetCounters(): void {
-    const c = this.queryCounters;
-    c.nodesVisited = 0; c.boxesTested = 0; c.trianglesTested = 0;
+    zeroCounters(this.queryCounters);
   }
 
   /** Scratch for occluded(): a shadow ray needs only whether, not where. */

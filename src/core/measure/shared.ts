@@ -12,7 +12,7 @@
  * vertices. Each worker keeps its own traversal stack (a stack is written to).
  */
 import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleMesh } from '../types';
-import { BVH, type BvhMeshData } from '../bvh/bvh';
+import { BVH, copyCounters, zeroCounters, type BvhMeshData } from '../bvh/bvh';
 import { BVH_SCHEMA } from '../bvh/schema';
 import { viewNodes, type BvhNodes, type BvhPrecision } from '../bvh/layout';
 import { traverseStack } from '../bvh/traverseStack';
@@ -136,6 +136,9 @@ export class SharedBvh implements RayAccelerator, BvhMeshData {
     this.built = data.stats;
   }
 
+  // The same dispatch as BVH.intersect/occluded, written out rather than shared: a helper
+  // between the call and the walk cost the fast walk more than half its speed on the knot's primary
+  // rays (0.37 -> 0.15 Mrays/s, npm run bench -- bvh --quick).
   intersect(ray: Ray, out?: Hit): Hit | null {
     const c = this.queryCounters;
     if (this.fastWalk) return traverseStackFast(this, ray, false, c, out);
@@ -149,13 +152,11 @@ export class SharedBvh implements RayAccelerator, BvhMeshData {
   }
 
   counters(): QueryCounters {
-    const c = this.queryCounters;
-    return { nodesVisited: c.nodesVisited, boxesTested: c.boxesTested, trianglesTested: c.trianglesTested };
+    return copyCounters(this.queryCounters);
   }
 
   resetCounters(): void {
-    const c = this.queryCounters;
-    c.nodesVisited = 0; c.boxesTested = 0; c.trianglesTested = 0;
+    zeroCounters(this.queryCounters);
   }
 
   stats(): StructureStats {
