@@ -1,7 +1,7 @@
 /**
  * `npx tsx tests/tools/screenshot.ts <url-hash> [out.png] [width] [height]`: a PNG of
  * a page of the built app (served by `vite preview` on port 4173), to look at
- * what we build. Example: npx tsx tests/tools/screenshot.ts '#/zorder?part=curves' shot.png
+ * what we build (UI_LANG=ru for the Russian interface). Example: npx tsx tests/tools/screenshot.ts '#/zorder?part=curves' shot.png
  */
 import { launchChromium } from './browser';
 
@@ -12,6 +12,7 @@ const page = await browser.newPage({ viewport: { width: Number(width), height: N
 const problems: string[] = [];
 page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`); });
 page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+if (process.env.UI_LANG === 'ru') await page.addInitScript(() => localStorage.setItem('spl.lang', 'ru'));
 await page.goto(base + hash);
 await page.waitForTimeout(Number(process.env.WAIT ?? 800));
 for (const key of (process.env.KEYS ?? '').split(',').filter(Boolean)) {

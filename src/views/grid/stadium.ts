@@ -26,7 +26,7 @@ export const gridStadiumWidget = defineWidget({
 class GridStadiumWidget implements Widget {
   readonly element: HTMLElement;
   private readonly status = el('p', { class: 'muted', role: 'status', 'data-testid': 'stadium-status' });
-  private readonly table = el('div', { 'data-testid': 'stadium-table' });
+  private readonly table = el('div', { class: 'table-scroll', 'data-testid': 'stadium-table' });
   private readonly charts = el('div', { class: 'grid-charts' });
   /** Ends the measurement under way: terminates its worker, or stops the fallback loop. */
   private stop: (() => void) | null = null;
