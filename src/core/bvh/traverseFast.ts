@@ -15,14 +15,21 @@
  *   among them boxed on the heap (about 48 bytes of garbage a ray, which
  *   wakes the garbage collector's threads), and the ray's shear constants
  *   read from the prepared ray each time; here they are locals;
- * - a box is Math.max of the entry planes and Math.min of the exit planes
- *   (Williams et al. 2005: the plane the ray meets first is chosen by the
- *   sign of 1/d), which V8 compiles with fewer unpredictable branches than six
- *   `if`s. Math.max gives NaN where the `if` form skips it, and NaN comes only
- *   from 0 * Infinity: a zero direction component with the origin exactly on a
- *   box's plane. So a ray with a zero (or subnormal) direction component
- *   takes the teaching walk, as does a ray with tMin < 0 (whose far bound is
- *   widened the other way); for every other ray the two forms decide alike;
+ * - a box's entry t is Math.max of its entry planes (Williams et al. 2005: the
+ *   plane the ray meets first is chosen by the sign of 1/d), and the box is
+ *   hit when that entry is at or before each of the three exit planes and
+ *   tCull: four comparisons joined by `&`, which does not short-circuit, so
+ *   a box costs one branch. V8 compiles Math.min and Math.max, and every `if`
+ *   or `&&`, to branches that follow the data; a random ray's comparisons
+ *   are coin flips no predictor guesses, so each costs a pipeline flush
+ *   (docs/bvh.md measures the three forms). Math.max gives NaN where the `if`
+ *   form skips it, and NaN comes only from 0 * Infinity: a zero direction
+ *   component with the origin exactly on a box's plane. So a ray with a zero
+ *   (or subnormal) direction component takes the teaching walk, as does a ray
+ *   with tMin < 0 (whose far bound is widened the other way); for every other
+ *   ray the two forms decide alike (a product with the positive SLAB_FAR_SCALE
+ *   keeps the order of the exits, so comparing each exit is comparing their
+ *   minimum);
  * - the flagAndData word is decoded in place with literal masks (the same
  *   arithmetic as layout.ts's helpers; tests/core/bvh/layout-words.test.ts
  *   reads it from this source and holds it to them), and every constant is
@@ -80,24 +87,26 @@ export function traverseStackFast(bvh: BvhMeshData, ray: Ray, anyHit = false, co
     const word = w[node * wordStride + wordAt];
     if ((word & 0x80000000) === 0) {
       const left = node + 1, right = (word & 0x7fffffff) >>> 2;
-      // Both children's boxes on [tMin, tCull]: the entry t of each, Infinity on a miss.
+      // Both children's boxes on [tMin, tCull]. The entry t is Math.max of the entry planes;
+      // the box is hit when that entry is at or before every exit plane and tCull, the five
+      // comparisons joined by `&` (no short circuit) into ONE branch a box.
       let f = left * floatStride;
-      let t0 = Math.max(tMin, (b[f + nx] - ox) * ix, (b[f + ny] - oy) * iy, (b[f + nz] - oz) * iz);
-      let t1 = Math.min((b[f + fx] - ox) * ix, (b[f + fy] - oy) * iy, (b[f + fz] - oz) * iz) * farScale;
-      const tLeft = t0 <= t1 && t0 <= tCull ? t0 : Infinity;
+      const tLeft = Math.max(tMin, (b[f + nx] - ox) * ix, (b[f + ny] - oy) * iy, (b[f + nz] - oz) * iz);
+      const hitLeft = +(tLeft <= (b[f + fx] - ox) * ix * farScale) & +(tLeft <= (b[f + fy] - oy) * iy * farScale)
+        & +(tLeft <= (b[f + fz] - oz) * iz * farScale) & +(tLeft <= tCull);
       f = right * floatStride;
-      t0 = Math.max(tMin, (b[f + nx] - ox) * ix, (b[f + ny] - oy) * iy, (b[f + nz] - oz) * iz);
-      t1 = Math.min((b[f + fx] - ox) * ix, (b[f + fy] - oy) * iy, (b[f + fz] - oz) * iz) * farScale;
-      const tRight = t0 <= t1 && t0 <= tCull ? t0 : Infinity;
+      const tRight = Math.max(tMin, (b[f + nx] - ox) * ix, (b[f + ny] - oy) * iy, (b[f + nz] - oz) * iz);
+      const hitRight = +(tRight <= (b[f + fx] - ox) * ix * farScale) & +(tRight <= (b[f + fy] - oy) * iy * farScale)
+        & +(tRight <= (b[f + fz] - oz) * iz * farScale) & +(tRight <= tCull);
       boxes += 2;
       // The nearer child next (equal entries: left), the farther on the stack with its entry t.
-      if (tLeft !== Infinity && tRight !== Infinity) {
+      if (hitLeft & hitRight) {
         if (tLeft <= tRight) { node = left; stack[sp] = right; tStack[sp++] = tRight; }
         else { node = right; stack[sp] = left; tStack[sp++] = tLeft; }
         continue;
       }
-      if (tLeft !== Infinity) { node = left; continue; }
-      if (tRight !== Infinity) { node = right; continue; }
+      if (hitLeft) { node = left; continue; }
+      if (hitRight) { node = right; continue; }
     } else {
       // Leaf: the watertight test of each triangle (geometry/triangle.ts, intersectTriangleAt), closest kept.
       const first = word & 0x7ffffff, end = first + ((word >>> 27) & 15) + 1;

@@ -341,14 +341,17 @@ export const bvhSuite: BenchSuite = {
         ourRunner('w2 pre', new BVH(scene.mesh, { ...ours, triangles: 'precomputed' })),
         ourRunner('w4 pre', new BVH(scene.mesh, { ...ours, width: 4, triangles: 'precomputed' })),
       ];
-      const runners = [theirRunner(their), ...variants];
+      const theirs1 = theirRunner(their);
       for (const [label, batch, shadow] of honestSets(our, bounds, setSide, setRandom)) {
         ctx.log(`${scene.name}: ${label} rays`);
-        const { mrays, hits } = raceAll(runners, batch, shadow, 10_000);
-        const theirRate = mrays[0];
-        for (let j = 1; j < mrays.length; j++) ratios.push(mrays[j] / theirRate);
-        versus.rows.push([scene.name, label, batch.count, `${((100 * hits[1]) / batch.count).toFixed(1)}%`, theirRate, mrays[1], mrays[2], mrays[3], mrays[4],
-          ...mrays.slice(1).map((m) => `${(m / theirRate).toFixed(2)}x`), [...hits.slice(1), hits[0]].join(' / ')]);
+        // Each of ours races theirs on its own, two trees in the caches at a time: in one race of
+        // all five, every chunk found the caches full of the other four trees, a cost of the race
+        // rather than of either library, and the larger share of a faster walk's time.
+        const races = variants.map((v) => raceAll([theirs1, v], batch, shadow, 10_000));
+        const theirRate = races[0].mrays[0], rates = races.map((r) => r.mrays[1]), ratio = races.map((r) => r.mrays[1] / r.mrays[0]);
+        ratios.push(...ratio);
+        versus.rows.push([scene.name, label, batch.count, `${((100 * races[0].hits[1]) / batch.count).toFixed(1)}%`, theirRate, ...rates,
+          ...ratio.map((m) => `${m.toFixed(2)}x`), [...races.map((r) => r.hits[1]), races[0].hits[0]].join(' / ')]);
         if (label === 'primary') {
           const sample = quick ? everyKth(batch, 5) : batch, c = plainCall(our, sample, quick ? 3 : 5);
           calls.rows.push([scene.name, sample.count, c.prepared, c.plain, c.plainOut, (c.plain / c.prepared).toFixed(2), (c.plainOut / c.prepared).toFixed(2)]);
@@ -362,7 +365,7 @@ export const bvhSuite: BenchSuite = {
     versus.notes!.push('w2 / w4: options.width; pre: options.triangles \'precomputed\' (Baldwin & Weber 2016, 96 bytes a triangle)');
     build.notes!.push(`SAH build speed ratio theirs/ours: min ${min(buildRatios)}x for a first build, ${min(rebuildRatios)}x for a rebuild (goal: 1.5x, issue 16, with an SAH cost no worse)`);
     build.notes!.push('ours: binned SAH, 16 bins (fewer on small nodes), leaves of at most 4; theirs: strategy SAH (8 bins), targetLeafSize 10 (its default). Our build time includes validating the mesh (theirs does not validate).');
-    versus.notes!.push('all run the same rays alternately in chunks of 10k after a warm-up on every 5000th ray; Mrays/s = rays / summed time');
+    versus.notes!.push('each of ours races theirs on its own (two trees in the caches): the two run the same rays alternately in chunks of 10k after a warm-up on every 5000th ray; Mrays/s = rays / summed time; theirs Mrays/s: its race with w2; each ratio is against theirs in the same race');
 
     // The trade: build time against tree quality against query speed, for the
     // binned builder's two knobs that matter (axes binned, leaf size), beside
