@@ -121,13 +121,14 @@ export function traverseStackFast(bvh: BvhMeshData, ray: Ray, anyHit = false, co
         const bx = bX - sx * bZ, by = bY - sy * bZ;
         const cx = cX - sx * cZ, cy = cY - sy * cZ;
         const U = cx * by - cy * bx, V = ax * cy - ay * cx, W = bx * ay - by * ax;
-        if ((U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0)) continue;
+        // Outside when the signs differ; the comparisons joined by | and & make one branch, as in the box test.
+        if ((+(U < 0) | +(V < 0) | +(W < 0)) & (+(U > 0) | +(V > 0) | +(W > 0))) continue;
         const det = U + V + W;
         if (det === 0) continue;
         const bound = 4 * Number.EPSILON * (Math.abs(cx * by) + Math.abs(cy * bx) + Math.abs(ax * cy) + Math.abs(ay * cx) + Math.abs(bx * ay) + Math.abs(by * ax));
         if (Math.abs(det) <= bound) continue;
         const t = (U * (sz * aZ) + V * (sz * bZ) + W * (sz * cZ)) / det;
-        if (!(t >= tMin && t <= tClosest && t < Infinity)) continue;
+        if (!(+(t >= tMin) & +(t <= tClosest) & +(t < Infinity))) continue;
         // Ties at equal t go to the lower triangle, as in traverseStack.
         const tri = triangles[i];
         if (bestTri < 0 || t < tClosest || tri < bestTri) {
