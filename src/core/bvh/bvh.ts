@@ -91,7 +91,7 @@ export class BVH implements RayAccelerator, BvhMeshData {
   readonly wide: WideNodes | null;
   readonly options: Required<BvhOptions>;
   private readonly wideData: WideMeshData | null;
-  /** The default tree (width 2, stack walk, indexed triangles, watertight test): queries take traverseFast.ts. */
+  /** Width 2 and the stack walk, with the watertight test or precomputed triangles: queries take traverseFast.ts. */
   private readonly fastWalk: boolean;
   private readonly depth: number;
   private cachedSah = NaN;
@@ -141,7 +141,8 @@ export class BVH implements RayAccelerator, BvhMeshData {
       this.wide = null;
       this.wideData = null;
     }
-    this.fastWalk = width === 2 && traversal === 'stack' && this.triangleData === undefined && this.triangleTest === intersectTriangle;
+    this.fastWalk = width === 2 && traversal === 'stack'
+      && (this.triangleData === undefined ? this.triangleTest === intersectTriangle : this.triangleTest === intersectPrecomputed);
   }
 
   /** The nearest hit; with `out`, written into it (no allocation a ray) and returned. */

@@ -3,9 +3,10 @@
  * same order, the same answers bit for bit (hit, t, u, v and the counters;
  * tests/core/bvh/traverse-fast.test.ts holds the two equal), with no tracer
  * and no call inside the loop. It is what `BVH.intersect` and `occluded` run
- * for the default tree (width 2, stack walk, indexed triangles, the
- * watertight test); read traverseStack.ts to learn the walk, this file to see
- * what the hot loop of a real tracer looks like.
+ * for the binary tree's stack walk (width 2) with the default watertight
+ * test or with precomputed triangles (options.triangles); read
+ * traverseStack.ts to learn the walk, this file to see what the hot loop of
+ * a real tracer looks like.
  *
  * What it does differently, and why (each measured in one process against
  * three-mesh-bvh on the bench's ray sets, docs/bvh.md):
@@ -46,8 +47,9 @@ let stackT = new Float64Array(64);
 /**
  * The nearest hit of `ray` in `bvh` (any hit with `anyHit`), as
  * traverseStack(bvh, ray, anyHit, undefined, counters, out) gives it.
- * `bvh.positions` are the vertices: the indexed triangles and the watertight
- * test only (BVH.intersect calls this for exactly those).
+ * With `bvh.triangleData` (precomputed.ts) each triangle takes the
+ * precomputed test, else the watertight test on `bvh.positions`; a tree with
+ * another `triangleTest` must take traverseStack (BVH.intersect does).
  */
 export function traverseStackFast(bvh: BvhMeshData, ray: Ray, anyHit = false, counters?: QueryCounters, out?: Hit): Hit | null {
   const r = prepareRay(ray, scratchRay);
@@ -56,14 +58,14 @@ export function traverseStackFast(bvh: BvhMeshData, ray: Ray, anyHit = false, co
   if (!(r.tMin >= 0 && Math.abs(r.invDx) < Infinity && Math.abs(r.invDy) < Infinity && Math.abs(r.invDz) < Infinity)) {
     return traverseStack(bvh, ray, anyHit, undefined, counters, out);
   }
-  const { nodes, leafIndices, stack, positions: p } = bvh;
+  const { nodes, leafIndices, stack, positions: p, triangleData: pre } = bvh;
   const { bounds: b, words: w, nodeCount, floatStride, triangles } = nodes;
   const wordAt = nodes.wordOffset + 1, wordStride = nodes.wordStride;
   if (stackT.length < stack.length) stackT = new Float64Array(stack.length);
   const tStack = stackT;
   const farScale = SLAB_FAR_SCALE, cullScale = CULL_SCALE, cullShrink = CULL_SHRINK;
   // The box test's inputs: origin, 1/d, and the offsets of the near and far plane on each axis.
-  const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz;
+  const ox = r.ox, oy = r.oy, oz = r.oz, ix = r.invDx, iy = r.invDy, iz = r.invDz, dx = r.dx, dy = r.dy, dz = r.dz;
   const nx = r.nearX, ny = r.nearY, nz = r.nearZ, fx = 3 - nx, fy = 5 - ny, fz = 7 - nz;
   // The triangle test's: the axis order, the shear, the origin in that order.
   const kx = r.kx, ky = r.ky, kz = r.kz, sx = r.sx, sy = r.sy, sz = r.sz, oX = r.okx, oY = r.oky, oZ = r.okz;
@@ -108,33 +110,57 @@ export function traverseStackFast(bvh: BvhMeshData, ray: Ray, anyHit = false, co
       if (hitLeft) { node = left; continue; }
       if (hitRight) { node = right; continue; }
     } else {
-      // Leaf: the watertight test of each triangle (geometry/triangle.ts, intersectTriangleAt), closest kept.
+      // Leaf: each triangle tested, the closest kept (ties to the lower index).
       const first = word & 0x7ffffff, end = first + ((word >>> 27) & 15) + 1;
       leaves++;
-      for (let i = first; i < end; i++) {
-        tested++;
-        const i0 = leafIndices[3 * i] * 3, i1 = leafIndices[3 * i + 1] * 3, i2 = leafIndices[3 * i + 2] * 3;
-        const aX = p[i0 + kx] - oX, aY = p[i0 + ky] - oY, aZ = p[i0 + kz] - oZ;
-        const bX = p[i1 + kx] - oX, bY = p[i1 + ky] - oY, bZ = p[i1 + kz] - oZ;
-        const cX = p[i2 + kx] - oX, cY = p[i2 + ky] - oY, cZ = p[i2 + kz] - oZ;
-        const ax = aX - sx * aZ, ay = aY - sy * aZ;
-        const bx = bX - sx * bZ, by = bY - sy * bZ;
-        const cx = cX - sx * cZ, cy = cY - sy * cZ;
-        const U = cx * by - cy * bx, V = ax * cy - ay * cx, W = bx * ay - by * ax;
-        // Outside when the signs differ; the comparisons joined by | and & make one branch, as in the box test.
-        if ((+(U < 0) | +(V < 0) | +(W < 0)) & (+(U > 0) | +(V > 0) | +(W > 0))) continue;
-        const det = U + V + W;
-        if (det === 0) continue;
-        const bound = 4 * Number.EPSILON * (Math.abs(cx * by) + Math.abs(cy * bx) + Math.abs(ax * cy) + Math.abs(ay * cx) + Math.abs(bx * ay) + Math.abs(by * ax));
-        if (Math.abs(det) <= bound) continue;
-        const t = (U * (sz * aZ) + V * (sz * bZ) + W * (sz * cZ)) / det;
-        if (!(+(t >= tMin) & +(t <= tClosest) & +(t < Infinity))) continue;
-        // Ties at equal t go to the lower triangle, as in traverseStack.
-        const tri = triangles[i];
-        if (bestTri < 0 || t < tClosest || tri < bestTri) {
-          tClosest = t; bestTri = tri; bestU = V / det; bestV = W / det;
-          tCull = t >= 0 ? t * cullScale : t * cullShrink;
-          if (anyHit) break;
+      if (pre !== undefined) {
+        // Precomputed triangles (geometry/precomputed.ts, intersectPrecomputed): the ray mapped
+        // by each triangle's 3x4 transform, read from one run of memory in leaf order.
+        for (let i = first; i < end; i++) {
+          tested++;
+          const k = 12 * i;
+          const qx = ox - pre[k + 9], qy = oy - pre[k + 10], qz = oz - pre[k + 11];
+          const a6 = pre[k + 6], a7 = pre[k + 7], a8 = pre[k + 8];
+          const t = -(a6 * qx + a7 * qy + a8 * qz) / (a6 * dx + a7 * dy + a8 * dz);
+          if (!(+(t >= tMin) & +(t <= tClosest) & +(t < Infinity))) continue;
+          const hx = qx + t * dx, hy = qy + t * dy, hz = qz + t * dz;
+          const u = pre[k] * hx + pre[k + 1] * hy + pre[k + 2] * hz;
+          const v = pre[k + 3] * hx + pre[k + 4] * hy + pre[k + 5] * hz;
+          if (!(+(u >= 0) & +(u <= 1) & +(v >= 0) & +(u + v <= 1))) continue;
+          const tri = triangles[i];
+          if (bestTri < 0 || t < tClosest || tri < bestTri) {
+            tClosest = t; bestTri = tri; bestU = u; bestV = v;
+            tCull = t >= 0 ? t * cullScale : t * cullShrink;
+            if (anyHit) break;
+          }
+        }
+      } else {
+        // The watertight test (geometry/triangle.ts, intersectTriangleAt) through the three vertex indices.
+        for (let i = first; i < end; i++) {
+          tested++;
+          const i0 = leafIndices[3 * i] * 3, i1 = leafIndices[3 * i + 1] * 3, i2 = leafIndices[3 * i + 2] * 3;
+          const aX = p[i0 + kx] - oX, aY = p[i0 + ky] - oY, aZ = p[i0 + kz] - oZ;
+          const bX = p[i1 + kx] - oX, bY = p[i1 + ky] - oY, bZ = p[i1 + kz] - oZ;
+          const cX = p[i2 + kx] - oX, cY = p[i2 + ky] - oY, cZ = p[i2 + kz] - oZ;
+          const ax = aX - sx * aZ, ay = aY - sy * aZ;
+          const bx = bX - sx * bZ, by = bY - sy * bZ;
+          const cx = cX - sx * cZ, cy = cY - sy * cZ;
+          const U = cx * by - cy * bx, V = ax * cy - ay * cx, W = bx * ay - by * ax;
+          // Outside when the signs differ; the comparisons joined by | and & make one branch, as in the box test.
+          if ((+(U < 0) | +(V < 0) | +(W < 0)) & (+(U > 0) | +(V > 0) | +(W > 0))) continue;
+          const det = U + V + W;
+          if (det === 0) continue;
+          const bound = 4 * Number.EPSILON * (Math.abs(cx * by) + Math.abs(cy * bx) + Math.abs(ax * cy) + Math.abs(ay * cx) + Math.abs(bx * ay) + Math.abs(by * ax));
+          if (Math.abs(det) <= bound) continue;
+          const t = (U * (sz * aZ) + V * (sz * bZ) + W * (sz * cZ)) / det;
+          if (!(+(t >= tMin) & +(t <= tClosest) & +(t < Infinity))) continue;
+          // Ties at equal t go to the lower triangle, as in traverseStack.
+          const tri = triangles[i];
+          if (bestTri < 0 || t < tClosest || tri < bestTri) {
+            tClosest = t; bestTri = tri; bestU = V / det; bestV = W / det;
+            tCull = t >= 0 ? t * cullScale : t * cullShrink;
+            if (anyHit) break;
+          }
         }
       }
       if (anyHit && bestTri >= 0) break;

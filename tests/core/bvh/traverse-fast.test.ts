@@ -110,6 +110,15 @@ describe('traverseStackFast answers as traverseStack, bit for bit', () => {
     expect(expectSameWalks(mergeMeshes([soup, room()]), {}, 12)).toBeGreaterThan(50);
   });
 
+  it('with precomputed triangles (options.triangles): every builder, float32 and float64, far from the origin, ties', () => {
+    const soup = randomSoup(1200, 5, 0.2);
+    for (const builder of ['median', 'binned', 'lbvh'] as const) expect(expectSameWalks(soup, { builder, triangles: 'precomputed' }, 21)).toBeGreaterThan(100);
+    const far = { positions: Float64Array.from(soup.positions, (x) => x * 10 + 3e4), indices: soup.indices };
+    expect(expectSameWalks(far, { precision: 'float64', triangles: 'precomputed' }, 22)).toBeGreaterThan(50);
+    expect(expectSameWalks(room(), { triangles: 'precomputed', leafSize: 1 }, 23)).toBeGreaterThan(100);
+    expect(expectSameWalks(grid(12), { triangles: 'precomputed' }, 24)).toBeGreaterThan(50);
+  });
+
   it('on an empty mesh: no hit, no work counted', () => {
     const c = counters();
     const bvh = new BVH({ positions: new Float32Array(0), indices: new Uint32Array(0) });
@@ -124,7 +133,7 @@ describe('traverseStackFast answers as traverseStack, bit for bit', () => {
   });
 });
 
-describe('BVH.intersect takes the fast walk for the default tree only', () => {
+describe('BVH.intersect takes the fast walk for width 2, the stack walk, and the watertight or precomputed test', () => {
   // The counters tell the walks apart only through their answers, which are equal: so the
   // source is read instead, and the answers of every option are checked against traverseStack.
   it('the default tree answers as traverseStack; stack, skip, fast and precomputed options still answer', () => {
@@ -133,9 +142,9 @@ describe('BVH.intersect takes the fast walk for the default tree only', () => {
       const bvh = new BVH(soup, options), reference = new BVH(soup, { ...options, width: 2, traversal: 'stack', triangles: 'indexed' });
       let hits = 0;
       for (const ray of rays(soup, 100, 13)) {
-        const got = bvh.intersect(ray), expected = options.triangles || options.width ? null : traverseStack(reference, ray);
+        const got = bvh.intersect(ray), expected = options.width ? null : traverseStack(options.triangles ? bvh : reference, ray);
         if (got) hits++;
-        if (!options.triangles && !options.width) expect(got).toEqual(expected);
+        if (!options.width) expect(got).toEqual(expected);
         expect(bvh.occluded(ray)).toBe(got !== null);
       }
       expect(hits).toBeGreaterThan(100);
