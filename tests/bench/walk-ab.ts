@@ -1,5 +1,5 @@
 /**
- * `npm run bench:walk -- --rev <git revision> [--scene knot100k|knot1m|soup100k|soup1m] [--reps 3] [--random 100000]`
+ * `npm run bench:walk -- --rev <git revision> [--scene knot100k|knot1m|soup100k|soup1m] [--reps 3] [--random 100000] [--options '{"binAxes":"all"}']`
  *
  * An A/B race of the BVH's hot walk (src/core/bvh/traverseFast.ts) against
  * the same file at another git revision, and both against three-mesh-bvh, in
@@ -21,7 +21,7 @@ import { MeshBVH, SAH } from 'three-mesh-bvh';
 import { torusKnot } from '../../src/scenes/meshes';
 import { randomSoup } from '../../src/core/scenes/soup';
 import { meshBounds } from '../../src/core/geometry/mesh';
-import { BVH } from '../../src/core/bvh/bvh';
+import { BVH, type BvhOptions } from '../../src/core/bvh/bvh';
 import { traverseStackFast } from '../../src/core/bvh/traverseFast';
 import type { Hit, TriangleMesh } from '../../src/core/types';
 import { batchRay, cameraRays, emptyRay, fitCamera, randomInsideRays, type RayBatch } from '../../src/core/measure/rays';
@@ -29,6 +29,8 @@ import { batchRay, cameraRays, emptyRay, fitCamera, randomInsideRays, type RayBa
 const args = process.argv.slice(2);
 const arg = (name: string, fallback: string) => { const i = args.indexOf(`--${name}`); return i >= 0 && args[i + 1] ? args[i + 1] : fallback; };
 const rev = arg('rev', 'HEAD~1'), sceneName = arg('scene', 'knot100k'), reps = Number(arg('reps', '3')), randomCount = Number(arg('random', '100000'));
+// The tree's options (BvhOptions as JSON); the default tree when not given.
+const options = JSON.parse(arg('options', '{}')) as BvhOptions;
 const scenes: Record<string, () => TriangleMesh> = {
   knot100k: () => torusKnot(100_000), knot1m: () => torusKnot(1_000_000), soup100k: () => randomSoup(100_000), soup1m: () => randomSoup(1_000_000),
 };
@@ -49,7 +51,7 @@ const schedstat = '/proc/thread-self/schedstat';
 const cpuMs = existsSync(schedstat) ? () => Number(readFileSync(schedstat, 'utf8').split(' ')[0]) / 1e6 : () => performance.now();
 
 const mesh = scenes[sceneName]();
-const bvh = new BVH(mesh);
+const bvh = new BVH(mesh, options);
 const geometry = new BufferGeometry();
 geometry.setAttribute('position', new BufferAttribute(new Float32Array(mesh.positions), 3));
 geometry.setIndex(new BufferAttribute(mesh.indices.slice(), 1));
@@ -84,7 +86,7 @@ const runners: [string, Run][] = [
   [rev, ourRun(old.traverseStackFast)],
 ];
 
-console.log(`${sceneName}, ${mesh.indices.length / 3} triangles; walk of today vs ${rev}; ${reps} passes; CPU ms ${existsSync(schedstat) ? 'of the thread' : '(wall clock)'}`);
+console.log(`${sceneName}, ${mesh.indices.length / 3} triangles, options ${JSON.stringify(options)}; walk of today vs ${rev}; ${reps} passes; CPU ms ${existsSync(schedstat) ? 'of the thread' : '(wall clock)'}`);
 console.log('| set | rays | hit rate | theirs Mrays/s | today Mrays/s | old Mrays/s | today / theirs | old / theirs | today / old | hits today / old / theirs |');
 console.log('| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |');
 for (const [name, batch] of sets) {
