@@ -33,7 +33,7 @@ export interface BvhBuildOptions {
   builder?: BvhBuilder;
   /** Bins an axis for 'binned'. Default 16 (2..256). */
   bins?: number;
-  /** Which axes 'binned' bins: 'all' three, only the 'longest' of the centroid bounds (Wald 2007), or the longest first and the others when its best plane is poor ('adaptive'). Default 'all'. */
+  /** Which axes 'binned' bins: only the 'longest' of the centroid bounds (Wald 2007), 'all' three, or the longest first and the others when its best plane is poor ('adaptive'). Default 'longest'. */
   binAxes?: BvhBinAxes;
   /** A range of at most this many primitives becomes a leaf. Default 4 (1..16). */
   leafSize?: number;

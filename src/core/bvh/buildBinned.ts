@@ -7,18 +7,24 @@
  *   cost(i) = C_trav + C_isect * (SA(left) * N_left + SA(right) * N_right) / SA(node)
  *
  * (MacDonald & Booth 1990). A node costs one binning pass, one partition pass
- * and one pass measuring the two children (their boxes and centroid bounds).
- * Small nodes use fewer bins: max(4, count / 4), at most `bins`.
+ * and, when the binning saw only a sample, one pass measuring the two children
+ * (their boxes and centroid bounds). Small nodes use fewer bins: max(4,
+ * count / 4), at most `bins`.
  *
- * Two ways to trade build time for tree quality (the bench measures both):
+ * Ways to trade build time for tree quality (the bench measures them):
  * - a node of more than BIN_SAMPLE primitives bins only a strided sample of
  *   them: the plane is chosen from estimates anyway, while the partition and
  *   the children's boxes still use every primitive;
- * - binAxes 'longest' bins one axis, the longest of the centroid bounds, as
- *   in Wald's paper: one bin update a primitive instead of three;
+ * - binAxes 'longest' (the default) bins one axis, the longest of the
+ *   centroid bounds, as in Wald's paper: one bin update a primitive instead
+ *   of three, for an SAH cost 2-4% higher than 'all''s (the bench's scenes);
  * - binAxes 'adaptive' bins the longest axis first and the other two only
  *   when its best plane is poor (POOR_SPLIT): most nodes pay for one axis,
  *   the nodes where another axis matters still get it.
+ *
+ * A one-axis pass over every primitive of a node (no sample) also keeps the
+ * centroid bounds of each bin, so the children's boxes and centroid bounds
+ * are unions of bins: no pass over the primitives measures them.
  *
  * The passes over the primitives are where a build spends its time, so they
  * are written out flat (locals, no small helper calls), and the partition
@@ -44,6 +50,10 @@ const MAX_BINS = 256;
 // right-to-left sweep's SA(right) * N(right).
 const binCount = new Int32Array(3 * MAX_BINS);
 const binBox = new Float64Array(3 * MAX_BINS * 6);
+// The bounds of each bin's centroids, as min + max (twice the centre, as the bin
+// index reads it), kept by a one-axis pass over a whole node: the children's
+// centroid bounds are then unions of bins too.
+const binCentroids = new Float64Array(3 * MAX_BINS * 6);
 const rightCost = new Float64Array(MAX_BINS);
 const scale = new Float64Array(3);
 /** Nodes with more primitives than this bin a strided sample of about this many. */
@@ -91,6 +101,8 @@ export function splitBinned(
   const nodeArea = area(box[0], box[1], box[2], box[3], box[4], box[5]);
   const leafCost = SAH_INTERSECTION_COST * count;
   bestCost = Infinity; bestAxis = -1; bestBin = -1;
+  // A one-axis pass over the whole node keeps its bins' centroid bounds (binOneAxis).
+  const exact = step === 1 && state.options.binAxes !== 'all';
   if (state.options.binAxes === 'all') {
     // One pass: each primitive goes into one bin on every axis.
     for (let a = 0; a < 3; a++) resetBins(a, bins);
@@ -101,7 +113,7 @@ export function splitBinned(
     const first = longestAxis(centroid);
     if (scale[first] > 0) {
       resetBins(first, bins);
-      binOneAxis(state.boxes, start, end, step, first, centroid[first], last);
+      binOneAxis(state.boxes, start, end, step, first, centroid[first], last, exact);
       sweepAxis(first, bins, weight, nodeArea, count, centroid, node, trace);
     }
     // 'adaptive': when that axis's best plane is poor, one more pass bins the other two.
@@ -109,7 +121,7 @@ export function splitBinned(
       for (let a = 0; a < 3; a++) {
         if (a === first || scale[a] === 0) continue;
         resetBins(a, bins);
-        binOneAxis(state.boxes, start, end, step, a, centroid[a], last);
+        binOneAxis(state.boxes, start, end, step, a, centroid[a], last, exact);
         sweepAxis(a, bins, weight, nodeArea, count, centroid, node, trace);
       }
     }
@@ -122,23 +134,53 @@ export function splitBinned(
   trace?.({ step: 'bin-best', node, axis: bestAxis, bin: stop ? -1 : bestBin, position, cost: bestCost, leafCost }); // @step bin-best
   if (stop) return -1;
 
-  // Partition by the same bin arithmetic as the binning pass, then measure the
-  // children exactly: their boxes and centroid bounds, one pass each.
+  // Partition by the same bin arithmetic as the binning pass, so each side holds
+  // exactly its bins' primitives. The children's boxes and centroid bounds are
+  // then the unions of those bins, or, when the bins saw a sample (or, with
+  // 'all', kept no centroid bounds), one pass over each child measures them.
   const mid = partitionByBin(state, start, end, bestAxis, centroid[bestAxis], bestBin, last);
-  rangeBounds(state.boxes, start, mid, state.childBounds, 0);
-  rangeBounds(state.boxes, mid, end, state.childBounds, 12);
+  if (exact) {
+    childBoundsFromBins(bestAxis, 0, bestBin, state.childBounds, 0);
+    childBoundsFromBins(bestAxis, bestBin + 1, last, state.childBounds, 12);
+  } else {
+    rangeBounds(state.boxes, start, mid, state.childBounds, 0);
+    rangeBounds(state.boxes, mid, end, state.childBounds, 12);
+  }
   state.axis = bestAxis;
   state.position = position;
   return mid;
 }
 
-/** Empties the first `bins` bins of axis a: no primitives, an empty box. */
+/** Empties the first `bins` bins of axis a: no primitives, an empty box, empty centroid bounds. */
 function resetBins(a: number, bins: number): void {
   binCount.fill(0, a * MAX_BINS, a * MAX_BINS + bins);
   for (let o = 6 * a * MAX_BINS, e = o + 6 * bins; o < e; o += 6) {
     binBox[o] = binBox[o + 1] = binBox[o + 2] = Infinity;
     binBox[o + 3] = binBox[o + 4] = binBox[o + 5] = -Infinity;
+    binCentroids[o] = binCentroids[o + 1] = binCentroids[o + 2] = Infinity;
+    binCentroids[o + 3] = binCentroids[o + 4] = binCentroids[o + 5] = -Infinity;
   }
+}
+
+/**
+ * A child's box (out[o..o+5]) and centroid bounds (out[o+6..o+11]) as the union
+ * of bins from..to of axis a (an empty bin's box is empty, so it adds nothing).
+ * Exact when the node's every primitive was binned on that axis.
+ */
+function childBoundsFromBins(a: number, from: number, to: number, out: Float64Array, o: number): void {
+  let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+  let cx0 = Infinity, cy0 = Infinity, cz0 = Infinity, cx1 = -Infinity, cy1 = -Infinity, cz1 = -Infinity;
+  for (let i = from; i <= to; i++) {
+    const b = 6 * (a * MAX_BINS + i), c = binCentroids;
+    if (binBox[b] < x0) x0 = binBox[b]; if (binBox[b + 1] < y0) y0 = binBox[b + 1]; if (binBox[b + 2] < z0) z0 = binBox[b + 2];
+    if (binBox[b + 3] > x1) x1 = binBox[b + 3]; if (binBox[b + 4] > y1) y1 = binBox[b + 4]; if (binBox[b + 5] > z1) z1 = binBox[b + 5];
+    if (c[b] < cx0) cx0 = c[b]; if (c[b + 1] < cy0) cy0 = c[b + 1]; if (c[b + 2] < cz0) cz0 = c[b + 2];
+    if (c[b + 3] > cx1) cx1 = c[b + 3]; if (c[b + 4] > cy1) cy1 = c[b + 4]; if (c[b + 5] > cz1) cz1 = c[b + 5];
+  }
+  out[o] = x0; out[o + 1] = y0; out[o + 2] = z0; out[o + 3] = x1; out[o + 4] = y1; out[o + 5] = z1;
+  // The bins keep min + max; a centre is half of it (as rangeBounds computes it, so the bounds are the same numbers).
+  out[o + 6] = cx0 * 0.5; out[o + 7] = cy0 * 0.5; out[o + 8] = cz0 * 0.5;
+  out[o + 9] = cx1 * 0.5; out[o + 10] = cy1 * 0.5; out[o + 11] = cz1 * 0.5;
 }
 
 /**
@@ -249,10 +291,30 @@ function partitionByBin(state: BuildState, start: number, end: number, axis: num
   }
 }
 
-/** The binning pass on one axis only: one bin a primitive. */
-function binOneAxis(boxes: Float32Array | Float64Array, start: number, end: number, step: number, axis: number, c0: number, last: number): void {
+/**
+ * The binning pass on one axis only: one bin a primitive. With `exact` (step 1:
+ * every primitive of the node) each bin also keeps the bounds of its centroids
+ * (as min + max), for childBoundsFromBins.
+ */
+function binOneAxis(boxes: Float32Array | Float64Array, start: number, end: number, step: number, axis: number, c0: number, last: number, exact: boolean): void {
   const c = 2 * c0, s = scale[axis], base = axis * MAX_BINS;
   const counts = binCount, bb = binBox;
+  if (exact) {
+    const cb = binCentroids;
+    for (let p = 6 * start, e = 6 * end; p < e; p += 6) {
+      const x0 = boxes[p], y0 = boxes[p + 1], z0 = boxes[p + 2], x1 = boxes[p + 3], y1 = boxes[p + 4], z1 = boxes[p + 5];
+      let b = ((boxes[p + axis] + boxes[p + axis + 3] - c) * s) | 0; if (b > last) b = last;
+      b += base; counts[b]++;
+      const o = 6 * b;
+      if (x0 < bb[o]) bb[o] = x0; if (y0 < bb[o + 1]) bb[o + 1] = y0; if (z0 < bb[o + 2]) bb[o + 2] = z0;
+      if (x1 > bb[o + 3]) bb[o + 3] = x1; if (y1 > bb[o + 4]) bb[o + 4] = y1; if (z1 > bb[o + 5]) bb[o + 5] = z1;
+      const cx = x0 + x1, cy = y0 + y1, cz = z0 + z1;
+      if (cx < cb[o]) cb[o] = cx; if (cx > cb[o + 3]) cb[o + 3] = cx;
+      if (cy < cb[o + 1]) cb[o + 1] = cy; if (cy > cb[o + 4]) cb[o + 4] = cy;
+      if (cz < cb[o + 2]) cb[o + 2] = cz; if (cz > cb[o + 5]) cb[o + 5] = cz;
+    }
+    return;
+  }
   for (let k = start; k < end; k += step) {
     const p = 6 * (k | 0);
     const x0 = boxes[p], y0 = boxes[p + 1], z0 = boxes[p + 2], x1 = boxes[p + 3], y1 = boxes[p + 4], z1 = boxes[p + 5];

@@ -12,7 +12,7 @@
  * resolveOptions checks them against it):
  *   builder   'median' | 'binned' | 'sweep' | 'lbvh'   ['binned']
  *   bins      2..256, for 'binned'                     [16]
- *   binAxes   'all' | 'longest' | 'adaptive', 'binned' ['all']
+ *   binAxes   'all' | 'longest' | 'adaptive', 'binned' ['longest']
  *   leafSize  1..16, at most this many triangles a leaf [4]
  *   precision 'float32' | 'float64' node bounds         ['float32']
  *   traversal 'stack' | 'skip'                          ['stack']
@@ -33,7 +33,7 @@ import type { Hit, QueryCounters, Ray, RayAccelerator, StructureStats, TriangleM
 import type { Tracer } from '../trace';
 import { validateMesh } from '../geometry/validate';
 import { intersectTriangle, triangleTestOf, type TriangleTest, type TriangleTestName } from '../geometry/triangle';
-import { FLOAT32_EXPONENT_LIMIT, largestMagnitude, requireRawRange } from '../geometry/range';
+import { FLOAT32_EXPONENT_LIMIT, requireRawRange } from '../geometry/range';
 import { resolveOptions } from '../options';
 import { buildBudget, buildNodes, buildOptionsOf, meshBoxes, type BvhBuildEvent, type BvhBuildOptions } from './build';
 import { BYTES_PER_PRECOMPUTED_TRIANGLE, intersectPrecomputed, precomputeTriangles } from '../geometry/precomputed';
@@ -97,7 +97,7 @@ export class BVH implements RayAccelerator, BvhMeshData {
   private cachedSah = NaN;
 
   constructor(mesh: TriangleMesh, options?: BvhOptions | null, trace?: Tracer<BvhBuildEvent>) {
-    validateMesh(mesh);
+    const largest = validateMesh(mesh);
     const checked = resolveOptions('bvh', BVH_SCHEMA, options);
     const resolved = buildOptionsOf(checked);
     const traversal = checked.traversal as BvhTraversal;
@@ -108,7 +108,7 @@ export class BVH implements RayAccelerator, BvhMeshData {
     this.triangleTest = triangles === 'precomputed' ? intersectPrecomputed : triangleTestOf(checked.triangleTest);
     // float32 boxes of a scene below 2^-90 or above 2^90 would lose their bits (or round to zero).
     if (resolved.precision === 'float32') {
-      requireRawRange(largestMagnitude(mesh.positions), 'bvh', FLOAT32_EXPONENT_LIMIT, "float32 node boxes (or use precision: 'float64')");
+      requireRawRange(largest, 'bvh', FLOAT32_EXPONENT_LIMIT, "float32 node boxes (or use precision: 'float64')");
     }
     const budget = buildBudget(resolved);
     // The boxes live in the builder's reused scratch memory: the build permutes them and is done with them.

@@ -22,11 +22,11 @@ export const BVH_BUILD_SCHEMA = {
     docRu: "корзин на ось для построителя 'binned': больше корзин — больше пробуемых плоскостей (лучше дерево, медленнее построение)",
   },
   binAxes: {
-    type: 'enum', values: ['all', 'longest', 'adaptive'], default: 'all',
-    doc: "which axes builder 'binned' tries: 'all' three, only the 'longest' of the centres' bounds (Wald 2007: a third of the work), "
-      + "or 'adaptive': the longest first, the other two only where its best plane is poor",
-    docRu: "какие оси пробует построитель 'binned': все три ('all'), только самую длинную ось границ центров ('longest'; Wald 2007: треть работы) "
-      + "или 'adaptive': сначала самую длинную, две другие — только там, где её лучшая плоскость плоха",
+    type: 'enum', values: ['all', 'longest', 'adaptive'], default: 'longest',
+    doc: "which axes builder 'binned' tries: only the 'longest' of the centres' bounds (Wald 2007: a third of the binning, an SAH cost 2-4% higher), "
+      + "'all' three, or 'adaptive': the longest first, the other two only where its best plane is poor",
+    docRu: "какие оси пробует построитель 'binned': только самую длинную ось границ центров ('longest'; Wald 2007: треть работы корзин, стоимость SAH выше на 2-4%), "
+      + "все три ('all') или 'adaptive': сначала самую длинную, две другие — только там, где её лучшая плоскость плоха",
   },
   leafSize: {
     type: 'integer', min: 1, max: MAX_LEAF_SIZE, default: 4,

@@ -9,9 +9,10 @@ import { RAW_EXPONENT_LIMIT, exponentOf, rayInRawRange, rayRangeMessage, require
 /**
  * Checks a mesh: xyz triples of finite numbers, three indices a triangle, each inside the vertex array,
  * and (unless `checkRange` is false: the registry rescales such scenes first) coordinates within
- * the range where a structure answers exactly (geometry/range.ts).
+ * the range where a structure answers exactly (geometry/range.ts). Returns the largest |coordinate|
+ * (largestMagnitude's number, measured on the way), so a caller needs no second pass for it.
  */
-export function validateMesh(mesh: TriangleMesh, name = 'mesh', checkRange = true): void {
+export function validateMesh(mesh: TriangleMesh, name = 'mesh', checkRange = true): number {
   if (mesh === null || typeof mesh !== 'object') throw new TypeError(`${name} must be { positions, indices }, got ${describe(mesh)}`);
   const { positions, indices } = mesh;
   if (!(positions instanceof Float32Array || positions instanceof Float64Array)) {
@@ -42,6 +43,7 @@ export function validateMesh(mesh: TriangleMesh, name = 'mesh', checkRange = tru
       );
     }
   }
+  return largest;
 }
 
 /** `name` and `part` are joined only for a message: validating runs once a ray, and must not build strings. */

@@ -304,7 +304,7 @@ export const bvhSuite: BenchSuite = {
       rows: [],
       notes: [],
     };
-    const ratios: number[] = [], buildRatios: number[] = [], rebuildRatios: number[] = [];
+    const ratios: number[][] = [[], [], [], []], buildRatios: number[] = [], rebuildRatios: number[] = [];
     // Warm both builders up on a small mesh, so no "first build" below also pays for compiling the code.
     { const warm = torusKnot(20_000); new BVH(warm, ours); new MeshBVH(toGeometry(warm), { strategy: SAH }); }
     for (const scene of scenes) {
@@ -349,7 +349,7 @@ export const bvhSuite: BenchSuite = {
         // rather than of either library, and the larger share of a faster walk's time.
         const races = variants.map((v) => raceAll([theirs1, v], batch, shadow, 10_000));
         const theirRate = races[0].mrays[0], rates = races.map((r) => r.mrays[1]), ratio = races.map((r) => r.mrays[1] / r.mrays[0]);
-        ratios.push(...ratio);
+        ratio.forEach((r, j) => ratios[j].push(r));
         versus.rows.push([scene.name, label, batch.count, `${((100 * races[0].hits[1]) / batch.count).toFixed(1)}%`, theirRate, ...rates,
           ...ratio.map((m) => `${m.toFixed(2)}x`), [...races.map((r) => r.hits[1]), races[0].hits[0]].join(' / ')]);
         if (label === 'primary') {
@@ -359,7 +359,7 @@ export const bvhSuite: BenchSuite = {
       }
     }
     const min = (xs: number[]) => Math.min(...xs).toFixed(2);
-    versus.notes!.push(`speed ratio ours/theirs: min ${min(ratios)}x over ${ratios.length} (scene, set, variant) cells (goal: 2x on every scene and set, 3x the aim)`);
+    versus.notes!.push(`speed ratio ours/theirs, the lowest over every scene and set (goal: 2x on each, 3x the aim): ${['w2', 'w4', 'w2 pre', 'w4 pre'].map((name, j) => `${name} ${ratios[j].length ? min(ratios[j]) : '-'}x`).join(', ')}`);
     versus.notes!.push('primary: a pinhole camera moved closer (measure/rays.ts fitCamera) until at least a third of the rays hit; shadow: from each primary hit towards the light (ours: occluded(), any hit; theirs: raycastFirst up to the light, it has no any-hit query); random: from uniform points inside the box, uniform directions');
     versus.notes!.push('hit rate: ours, width 2. Hit counts differ only where the triangle tests disagree on edge-grazing rays (ours is watertight, Woop et al. 2013; precomputed and theirs are not)');
     versus.notes!.push('w2 / w4: options.width; pre: options.triangles \'precomputed\' (Baldwin & Weber 2016, 96 bytes a triangle)');

@@ -8,9 +8,9 @@ import { record } from '../../../src/core/trace';
 import { fileStepMarkers } from '../../helpers/steps';
 import type { Ray, TriangleMesh } from '../../../src/core/types';
 import { BVH } from '../../../src/core/bvh/bvh';
-import { BVH_BUILD_STEPS, bvhBuildSource, type BvhBuildEvent, type BvhBuilder } from '../../../src/core/bvh/build';
+import { BVH_BUILD_STEPS, bvhBuildSource, meshBoxes, type BvhBuildEvent, type BvhBuilder } from '../../../src/core/bvh/build';
 import { BVH_MEDIAN_STEPS, bvhMedianSource } from '../../../src/core/bvh/buildMedian';
-import { BVH_BINNED_STEPS, POOR_SPLIT, bvhBinnedSource } from '../../../src/core/bvh/buildBinned';
+import { BIN_SAMPLE, BVH_BINNED_STEPS, POOR_SPLIT, bvhBinnedSource } from '../../../src/core/bvh/buildBinned';
 import { BVH_SWEEP_STEPS, bvhSweepSource } from '../../../src/core/bvh/buildSweep';
 import { BVH_LBVH_STEPS, bvhLbvhSource } from '../../../src/core/bvh/buildLbvh';
 import { BVH_STACK_STEPS, bvhStackSource, traverseStack, type BvhStackEvent } from '../../../src/core/bvh/traverseStack';
@@ -20,6 +20,7 @@ import { FRUSTUM_STEPS, frustumSource, cullFrustum, frustumFromCamera, type Frus
 import { buildBvh2D, nodeBox2, nodeCircle2 } from '../../../src/core/bvh/bvh2d';
 import {
   BYTES_PER_NODE_F32, BYTES_PER_NODE_F64, isLeaf, leafTriangles, rightChild, roundDownF32, roundUpF32, skipLinkOf, splitAxis,
+  type BvhNodes,
 } from '../../../src/core/bvh/layout';
 import { accelerators } from '../../../src/core/accelerators';
 import { randomBoxes2 } from '../../../src/core/scenes/scenes2d';
@@ -212,7 +213,7 @@ describe('builds', () => {
   });
 
   it('binned SAH reports the cost of the plane after each bin on each axis', () => {
-    const { events } = record<BvhBuildEvent, BVH>((trace) => new BVH(row(), { builder: 'binned', bins: 8, leafSize: 1 }, trace));
+    const { events } = record<BvhBuildEvent, BVH>((trace) => new BVH(row(), { builder: 'binned', bins: 8, binAxes: 'all', leafSize: 1 }, trace));
     const costs = events.filter((e) => e.step === 'bin-costs');
     // The root: 4 triangles, so 4 bins; only x separates the centroids.
     expect(costs[0]).toMatchObject({ node: 0, axis: 0, bins: 4 });
@@ -252,6 +253,29 @@ describe('builds', () => {
     expect(rootAxes(rows(20), 'longest')).toMatchObject({ binned: [0], best: { axis: 0 } });
   });
 
+  it("binAxes 'longest' is the default: one bin-costs event a node, on the longest axis of its centroid bounds", () => {
+    const mesh = randomSoup(300, 9, 0.2);
+    const { events, result } = record<BvhBuildEvent, BVH>((trace) => new BVH(mesh, {}, trace));
+    expect(result.options.binAxes).toBe('longest');
+    const perNode = new Map<number, number>();
+    for (const e of events) if (e.step === 'bin-costs') perNode.set(e.node, (perNode.get(e.node) ?? 0) + 1);
+    expect(perNode.size).toBeGreaterThan(20);
+    expect([...perNode.values()].every((k) => k === 1)).toBe(true);
+  });
+
+  it('every node box is the exact union of its triangles\' boxes, whether the children were measured from the bins or by a pass', () => {
+    // Over BIN_SAMPLE triangles, so the top nodes bin a sample (their children are measured by a pass)
+    // and the nodes below bin every triangle (one-axis modes: their children are unions of bins).
+    const mesh = randomSoup(3 * BIN_SAMPLE, 4, 0.1);
+    for (const precision of ['float32', 'float64'] as const) {
+      const boxes = meshBoxes(mesh, precision);
+      for (const binAxes of ['longest', 'adaptive', 'all'] as const) {
+        const nodes = new BVH(mesh, { builder: 'binned', binAxes, precision }).nodes;
+        expect(unionMismatches(nodes, boxes), `${binAxes} ${precision}`).toBe(0);
+      }
+    }
+  });
+
   it('LBVH sorts by Morton code and splits at the highest differing bit', () => {
     const { events } = record<BvhBuildEvent, BVH>((trace) => new BVH(row(), { builder: 'lbvh', leafSize: 1 }, trace));
     const morton = events.find((e) => e.step === 'morton') as { codes: number[] };
@@ -269,6 +293,28 @@ describe('builds', () => {
     }
   });
 });
+
+/**
+ * How many nodes' stored bounds differ from the union of their triangles' boxes
+ * (`boxes` as the build saw them: meshBoxes in the tree's precision), children
+ * before parents (pre-order backwards).
+ */
+function unionMismatches(nodes: BvhNodes, boxes: ArrayLike<number>): number {
+  const union = new Float64Array(6 * nodes.nodeCount);
+  let bad = 0;
+  for (let n = nodes.nodeCount - 1; n >= 0; n--) {
+    const u = union.subarray(6 * n, 6 * n + 6);
+    u.fill(Infinity, 0, 3); u.fill(-Infinity, 3, 6);
+    const grow = (b: ArrayLike<number>, o: number) => {
+      for (let k = 0; k < 3; k++) { u[k] = Math.min(u[k], b[o + k]); u[k + 3] = Math.max(u[k + 3], b[o + k + 3]); }
+    };
+    if (isLeaf(nodes, n)) for (const t of leafTriangles(nodes, n)) grow(boxes, 6 * t);
+    else { grow(union, 6 * (n + 1)); grow(union, 6 * rightChild(nodes, n)); }
+    const f = n * nodes.floatStride;
+    for (let k = 0; k < 6; k++) if (nodes.bounds[f + k] !== u[k]) { bad++; break; }
+  }
+  return bad;
+}
 
 describe('2D entry', () => {
   it('builds nested boxes in z = 0 with a circle a node that holds its items', () => {
