@@ -305,8 +305,9 @@ export const bvhSuite: BenchSuite = {
       notes: [],
     };
     const ratios: number[][] = [[], [], [], []], buildRatios: number[] = [], rebuildRatios: number[] = [];
-    // Warm both builders up on a small mesh, so no "first build" below also pays for compiling the code.
-    { const warm = torusKnot(20_000); new BVH(warm, ours); new MeshBVH(toGeometry(warm), { strategy: SAH }); }
+    // Warm both builders up on a small mesh, so no "first build" below also pays for compiling the code
+    // (three builds each: after one, the first 100k build still took mostly 1.3x-1.6x the time of the rebuilds).
+    { const warm = torusKnot(20_000); for (let k = 0; k < 3; k++) { new BVH(warm, ours); new MeshBVH(toGeometry(warm), { strategy: SAH }); } }
     for (const scene of scenes) {
       ctx.log(`${scene.name}: building`);
       // Builds alternate (ours, theirs, ours, theirs). Ours: the first build after letting
@@ -364,7 +365,7 @@ export const bvhSuite: BenchSuite = {
     versus.notes!.push('hit rate: ours, width 2. Hit counts differ only where the triangle tests disagree on edge-grazing rays (ours is watertight, Woop et al. 2013; precomputed and theirs are not)');
     versus.notes!.push('w2 / w4: options.width; pre: options.triangles \'precomputed\' (Baldwin & Weber 2016, 96 bytes a triangle)');
     build.notes!.push(`SAH build speed ratio theirs/ours: min ${min(buildRatios)}x for a first build, ${min(rebuildRatios)}x for a rebuild (goal: 1.5x, issue 16, with an SAH cost no worse)`);
-    build.notes!.push('ours: binned SAH, 16 bins (fewer on small nodes), leaves of at most 4; theirs: strategy SAH (8 bins), targetLeafSize 10 (its default). Our build time includes validating the mesh (theirs does not validate).');
+    build.notes!.push('ours: binned SAH on the longest axis of each node\'s centroid bounds (binAxes \'longest\', the default), 16 bins (fewer on small nodes), leaves of at most 4; theirs: strategy SAH (8 bins), targetLeafSize 10 (its default). Our build time includes validating the mesh (theirs does not validate).');
     versus.notes!.push('each of ours races theirs on its own (two trees in the caches): the two run the same rays alternately in chunks of 10k after a warm-up on every 5000th ray; Mrays/s = rays / summed time; theirs Mrays/s: its race with w2; each ratio is against theirs in the same race');
 
     // The trade: build time against tree quality against query speed, for the
