@@ -174,9 +174,18 @@ export class TilePool {
     return { buildMs: m.ms, sharedTree: tree !== null };
   }
 
+  /**
+   * `count` workers of the pool, from worker `first` on (wrapping): a bench that times one
+   * worker takes each in turn, since the threads may run on cores of different speed.
+   */
+  private chosen(count: number, first: number): PoolWorker[] {
+    const pool = this.pool(), used = Math.max(1, Math.min(count, this.size));
+    return Array.from({ length: used }, (_, i) => pool[(first + i) % this.size]);
+  }
+
   /** Rows 0 .. height in bands, handed to `count` workers as each gets free; false when a newer frame or cancel() stopped it. */
-  private async bands(generation: number, count: number, height: number, rowsPerTile: number, send: (w: PoolWorker, index: number, y0: number, y1: number) => Promise<void>): Promise<boolean> {
-    const workers = this.pool().slice(0, Math.max(1, Math.min(count, this.size)));
+  private async bands(generation: number, count: number, first: number, height: number, rowsPerTile: number, send: (w: PoolWorker, index: number, y0: number, y1: number) => Promise<void>): Promise<boolean> {
+    const workers = this.chosen(count, first);
     for (const w of workers) this.sendScene(w);
     let next = 0;
     await Promise.all(workers.map(async (w, index) => {
@@ -190,10 +199,10 @@ export class TilePool {
 
   /**
    * The first hits of a frame, traced by `workers` of the pool (all by
-   * default): the same image whatever the count, bit for bit. Null when a
-   * newer frame or cancel() stopped it.
+   * default; from worker `firstWorker` on): the same image whatever the
+   * count, bit for bit. Null when a newer frame or cancel() stopped it.
    */
-  async traceHits(config: LabConfig, camera: Camera, width: number, height: number, { workers = this.size, rowsPerTile = 8 } = {}): Promise<HitFrame | null> {
+  async traceHits(config: LabConfig, camera: Camera, width: number, height: number, { workers = this.size, rowsPerTile = 8, firstWorker = 0 } = {}): Promise<HitFrame | null> {
     this.cancel(); // a newer frame stops the one in progress
     const generation = this.generation;
     await this.prepare(config);
@@ -206,7 +215,7 @@ export class TilePool {
     const workerMs = new Array<number>(used).fill(0), bands = new Array<number>(used).fill(0);
     let hits = 0;
     if (this.shared) {
-      const chosen = this.pool().slice(0, used);
+      const chosen = this.chosen(used, firstWorker);
       for (const w of chosen) this.sendScene(w);
       const next = new Int32Array(new SharedArrayBuffer(4));
       const claiming = { next, bandCount: Math.ceil(height / rowsPerTile) };
@@ -223,7 +232,7 @@ export class TilePool {
       return { width, height, triangle, t, hits, wallMs, workerMs, bands };
     }
     const start = performance.now();
-    const complete = await this.bands(generation, used, height, rowsPerTile, async (w, index, y0, y1) => {
+    const complete = await this.bands(generation, used, firstWorker, height, rowsPerTile, async (w, index, y0, y1) => {
       const m = await w.request({ type: 'hits', config, camera, width, height, y0, y1 });
       if (m.type !== 'hits') return;
       if (m.triangle && m.t) { triangle.set(m.triangle, y0 * width); t.set(m.t, y0 * width); }
@@ -237,14 +246,14 @@ export class TilePool {
 
   /** The lab's three pictures of a frame in bands (traceTile); tiles arrive in any order. False when stopped on the way. */
   async traceLab(config: LabConfig, camera: Camera, width: number, height: number, light: Vec3,
-    onTile: (tile: Tile, done: number, total: number) => void, rowsPerTile = 8, workers = this.size): Promise<boolean> {
+    onTile: (tile: Tile, done: number, total: number) => void, rowsPerTile = 8, workers = this.size, firstWorker = 0): Promise<boolean> {
     this.cancel(); // a newer frame stops the one in progress
     const generation = this.generation;
     await this.prepare(config);
     if (generation !== this.generation) return false;
     const total = Math.ceil(height / rowsPerTile);
     let done = 0;
-    return this.bands(generation, workers, height, rowsPerTile, async (w, _index, y0, y1) => {
+    return this.bands(generation, workers, firstWorker, height, rowsPerTile, async (w, _index, y0, y1) => {
       const m = await w.request({ type: 'lab', config, camera, width, height, y0, y1, light });
       if (m.type === 'lab' && generation === this.generation) onTile(m.tile, ++done, total);
     });

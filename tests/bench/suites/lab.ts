@@ -10,7 +10,7 @@ import os from 'node:os';
 import { formatNumber, type BenchContext, type BenchSuite, type BenchTable } from '../harness';
 import { TilePool } from '../../../src/views/kit/tile-pool';
 import { nodeTilePort } from '../tile-threads';
-import { mraysOf, timeRunsAsync, type Timing } from '../../../src/core/measure/stats';
+import { median, mraysOf, timingOf, type Timing } from '../../../src/core/measure/stats';
 import type { Vec3 } from '../../../src/core/types';
 import { prepareScene, measureConfig, type LabRow } from '../../../src/core/measure/measure';
 import { configKey, configLabel, labBuild, labPresets, type LabConfig } from '../../../src/core/measure/configs';
@@ -34,18 +34,35 @@ function configsOf(ids: string[]): LabConfig[] {
 }
 
 /**
- * One frame traced by the page's tile pool on `count` worker threads of `pool`: the first
- * hits alone (the "20 fps" widget's work) and the lab's three pictures. Warm-up first, then
- * `runs` frames each; medians and spreads from core/measure.
+ * Frames traced by the page's tile pool on 1 worker thread and on `all`, the first hits
+ * alone (the "20 fps" widget's work) and the lab's three pictures. The two alternate frame
+ * by frame after a warm-up frame each: this machine's cores change speed over seconds (a
+ * cloud VM's vCPUs share their host with other work), so one after the other would measure
+ * the host's mood; alternated, a pair of frames a moment apart meets the same. The speed-up
+ * is the median of the pairs' ratios.
  */
-async function frameTimes(pool: TilePool, count: number, config: LabConfig, camera: Camera, width: number, height: number, light: Vec3, runs: number) {
-  const hits = await timeRunsAsync(async () => (await pool.traceHits(config, camera, width, height, { workers: count }))!.wallMs, { warmup: 1, runs });
-  const lab = await timeRunsAsync(async () => {
-    const t0 = performance.now();
-    await pool.traceLab(config, camera, width, height, light, () => undefined, 8, count);
+async function frameTimes(pool: TilePool, all: number, config: LabConfig, camera: Camera, width: number, height: number, light: Vec3, runs: number) {
+  // The lone worker is each of the pool's in turn: the threads may sit on cores of different speed.
+  let lone = 0;
+  const firstOf = (count: number) => (count === 1 ? lone++ % all : 0);
+  const hitsFrame = async (count: number) => (await pool.traceHits(config, camera, width, height, { workers: count, firstWorker: firstOf(count) }))!.wallMs;
+  const labFrame = async (count: number) => {
+    const first = firstOf(count), t0 = performance.now();
+    await pool.traceLab(config, camera, width, height, light, () => undefined, 8, count, first);
     return performance.now() - t0;
-  }, { warmup: 1, runs });
-  return { hits, lab };
+  };
+  const measure = async (frame: (count: number) => Promise<number>) => {
+    await frame(1); await frame(all);
+    const one: number[] = [], many: number[] = [], ratios: number[] = [];
+    for (let run = 0; run < runs; run++) {
+      // Which goes first alternates too, so neither always follows the other.
+      let oneMs: number, manyMs: number;
+      if (run % 2 === 0) { oneMs = await frame(1); manyMs = await frame(all); } else { manyMs = await frame(all); oneMs = await frame(1); }
+      one.push(oneMs); many.push(manyMs); ratios.push(oneMs / manyMs);
+    }
+    return { one: timingOf(one), many: timingOf(many), speedUp: median(ratios) };
+  };
+  return { hits: await measure(hitsFrame), lab: await measure(labFrame) };
 }
 
 /** The frame test: 1 worker thread against one a core, first hits and lab pictures, on one lab scene. */
@@ -53,26 +70,24 @@ async function frameTable(ctx: BenchContext, scene: string, camera: Camera, ligh
   const cores = os.cpus().length;
   const config: LabConfig = { structure: 'bvh', options: {} };
   const fw = ctx.quick ? 96 : 256, fh = (fw * 3) / 4;
-  const runs = ctx.quick ? 2 : 5;
+  const runs = ctx.quick ? 2 : 9;
   const pool = new TilePool({ size: cores, shared: true, spawn: nodeTilePort });
   try {
     pool.useScene(scene, labScene(scene)!.make());
     const { buildMs, sharedTree } = await pool.prepare(config);
-    ctx.log(`frame ${fw}x${fh}: 1 worker`);
-    const one = await frameTimes(pool, 1, config, camera, fw, fh, light, runs);
-    ctx.log(`frame ${fw}x${fh}: ${cores} workers`);
-    const all = await frameTimes(pool, cores, config, camera, fw, fh, light, runs);
+    ctx.log(`frame ${fw}x${fh}: 1 worker and ${cores}, alternating`);
+    const { hits, lab } = await frameTimes(pool, cores, config, camera, fw, fh, light, runs);
     const rays = fw * fh;
     const cell = (x: Timing) => `${formatNumber(x.median)} (${formatNumber(x.min)}-${formatNumber(x.max)})`;
     return {
       title: `Frame tracing in tiles (${scene}, bvh, ${fw}x${fh}), the page's tile pool on worker threads`,
       columns: ['worker threads', 'first hits: frame ms', 'Mrays/s', 'speed-up', 'lab pictures: frame ms', 'speed-up'],
       rows: [
-        ['1', cell(one.hits), mraysOf(rays, one.hits).median, 1, cell(one.lab), 1],
-        [String(cores), cell(all.hits), mraysOf(rays, all.hits).median, one.hits.median / all.hits.median, cell(all.lab), one.lab.median / all.lab.median],
+        ['1', cell(hits.one), mraysOf(rays, hits.one).median, 1, cell(lab.one), 1],
+        [String(cores), cell(hits.many), mraysOf(rays, hits.many).median, hits.speedUp, cell(lab.many), lab.speedUp],
       ],
       notes: [
-        `${cores} cores on this machine (os.cpus()). Median of ${runs} frames after a warm-up frame (fastest-slowest in brackets), by the page's clock: from the first band sent to the last one back.`,
+        `${cores} cores on this machine (os.cpus()). Median of ${runs} frames after a warm-up frame (fastest-slowest in brackets), by the page's clock: from the first band sent to the last one back. The 1-worker and the ${cores}-worker frames alternate, the lone worker each of the ${cores} in turn; speed-up: the median of the ratios of the ${runs} pairs.`,
         `The mesh and the BVH in shared memory: built once in ${formatNumber(buildMs)} ms in one thread${sharedTree ? ', the others read the same bytes' : ''}. First hits: one primary ray a pixel, nothing else, in bands of 8 rows that the workers claim from a shared Atomics counter; lab pictures: a primary ray, a shadow ray and the exact reference a pixel, in bands of 8 rows handed out by the page.`,
         'The speed-up is bounded by the cores the machine gives this process: other work on the machine shows here.',
       ],

@@ -76,10 +76,11 @@ describe('the tile pool', () => {
       const prepared = await pool.prepare(bvh);
       // The BVH is built once and handed to the other two (shared or as a copy), not built three times.
       expect(prepared.sharedTree).toBe(true);
-      for (const workers of [1, 2, 3]) {
-        const frame = (await pool.traceHits(bvh, camera, W, H, { workers, rowsPerTile: 4 }))!;
-        expect(bytes(frame.triangle).equals(bytes(reference.triangle)), `${workers} worker(s): triangles`).toBe(true);
-        expect(bytes(frame.t).equals(bytes(reference.t)), `${workers} worker(s): t`).toBe(true);
+      // The adopted copies too: one worker alone from each place in the pool (firstWorker), then 2 from the last (wrapping).
+      for (const [workers, firstWorker] of [[1, 0], [1, 1], [1, 2], [2, 2], [3, 0]]) {
+        const frame = (await pool.traceHits(bvh, camera, W, H, { workers, rowsPerTile: 4, firstWorker }))!;
+        expect(bytes(frame.triangle).equals(bytes(reference.triangle)), `${workers} worker(s) from ${firstWorker}: triangles`).toBe(true);
+        expect(bytes(frame.t).equals(bytes(reference.t)), `${workers} worker(s) from ${firstWorker}: t`).toBe(true);
         expect(frame.hits).toBe(reference.hits);
         expect(frame.bands.reduce((a, b) => a + b, 0)).toBe(Math.ceil(H / 4));
         expect(frame.bands.length).toBe(workers);
