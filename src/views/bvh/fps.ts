@@ -3,19 +3,22 @@
  * rays at 20 fps on a single-core Pentium 4 (2.4 GHz). This widget traces a
  * real image with our BVH in this browser, in tiles across Web Workers (the
  * kit's tile pool: one worker a core, the mesh and the tree in shared memory
- * where the page is cross-origin isolated), first with ONE worker and then
- * with all of them, and reports both: frames per second, million rays a
- * second, and the speed-up all cores give over one.
+ * where the page is cross-origin isolated), with ONE worker and with all of
+ * them, and reports both: frames per second, million rays a second, and the
+ * speed-up all cores give over one.
  *
  * The clock runs only around the tracing (first hits, one ray a pixel): from
  * the first band of rows sent to the last one back, the median of a few
- * frames after a warm-up frame. Shading the picture is timed apart and shown
+ * frames after a warm-up frame of each. The one-worker and all-worker frames
+ * alternate, the lone worker each of the pool's in turn: a computer's cores
+ * change speed from second to second (turbo, heat, other programs, a cloud
+ * machine's neighbours), and two frames a moment apart meet the same. Shading the picture is timed apart and shown
  * apart; building the tree is timed in the worker that builds it.
  */
 import { meshBounds } from '../../core/geometry/mesh';
 import { defaultCamera, zoomCamera, type Camera } from '../../core/measure/rays';
 import { shadeHits } from '../../core/measure/frame';
-import { mraysOf, spread, timeOnce, timeRunsAsync, type Timing } from '../../core/measure/stats';
+import { mraysOf, spread, timeOnce, timingOf, type Timing } from '../../core/measure/stats';
 import type { LabConfig } from '../../core/measure/configs';
 import { torusKnot } from '../../scenes/meshes';
 import { el } from '../base/dom';
@@ -62,8 +65,8 @@ class BvhFpsWidget implements Widget {
     this.button.addEventListener('click', () => { void this.run(); });
     const cores = reportedCores(), workers = this.pool.size;
     this.result.textContent = t(
-      `Press Trace: builds a BVH over a ${num(v.triangles)}-triangle torus knot, then traces ${v.frames} frame(s) of ${v.width}x${v.height} primary rays with one worker, and as many with ${workers} workers (this browser reports ${cores} cores).`,
-      `Нажмите «Трассировать»: строится BVH над узлом-тором из ${num(v.triangles)} треугольников, затем трассируется кадров: ${v.frames}, по ${v.width}x${v.height} первичных лучей одним потоком-исполнителем и столько же — ${workers} (браузер сообщает ядер: ${cores}).`);
+      `Press Trace: builds a BVH over a ${num(v.triangles)}-triangle torus knot, then traces ${v.frames} frame(s) of ${v.width}x${v.height} primary rays with one worker, and as many with ${workers} workers, the two in turn (this browser reports ${cores} cores).`,
+      `Нажмите «Трассировать»: строится BVH над узлом-тором из ${num(v.triangles)} треугольников, затем трассируется кадров: ${v.frames}, по ${v.width}x${v.height} первичных лучей одним потоком-исполнителем и столько же — ${workers}, по очереди (браузер сообщает ядер: ${cores}).`);
     this.memory.textContent = this.pool.shared
       ? t('Shared memory: the page is cross-origin isolated, so every worker reads the same mesh and the same tree (SharedArrayBuffer), built once.',
         'Общая память: страница изолирована (cross-origin isolated), поэтому все потоки читают одну и ту же сетку и одно дерево (SharedArrayBuffer), построенное один раз.')
@@ -117,24 +120,26 @@ class BvhFpsWidget implements Widget {
     if (this.disposed) return;
     const camera = await this.fitCamera(meshBounds(mesh));
     const rays = width * height;
-    // One worker first, then all: each a warm-up frame (the JIT compiles the traversal in every worker), then the timed frames.
-    const series = async (workers: number, label: string): Promise<{ timing: Timing; frame: HitFrame }> => {
-      const last: { frame: HitFrame | null } = { frame: null };
-      let done = 0;
-      const timing = await timeRunsAsync(async () => {
-        const frame = await this.pool.traceHits(CONFIG, camera, width, height, { workers });
-        if (!frame || this.disposed) throw new Error('cancelled');
-        last.frame = frame;
-        this.result.textContent = done === 0
-          ? t(`${label}: warm-up frame traced…`, `${label}: разогревочный кадр оттрассирован…`)
-          : t(`${label}: frame ${done} of ${frames} traced…`, `${label}: оттрассировано кадров ${done} из ${frames}…`);
-        done++;
-        return frame.wallMs;
-      }, { warmup: 1, runs: frames });
-      return { timing, frame: last.frame! };
+    // One worker and all, alternating frame by frame after a warm-up frame each (the JIT compiles
+    // the traversal in every worker); the lone worker is each of the pool's in turn.
+    const size = this.pool.size;
+    const trace = async (workers: number, firstWorker: number): Promise<HitFrame> => {
+      const frame = await this.pool.traceHits(CONFIG, camera, width, height, { workers, firstWorker });
+      if (!frame || this.disposed) throw new Error('cancelled');
+      return frame;
     };
-    const one = await series(1, t('one worker', 'один поток'));
-    const all = await series(this.pool.size, t(`${this.pool.size} workers`, `потоков: ${this.pool.size}`));
+    for (let w = 0; w < size; w++) await trace(1, w);
+    let last = await trace(size, 0);
+    this.result.textContent = t('Warm-up frames traced…', 'Разогревочные кадры оттрассированы…');
+    const oneMs: number[] = [], allMs: number[] = [];
+    for (let k = 0; k < frames; k++) {
+      oneMs.push((await trace(1, k % size)).wallMs);
+      last = await trace(size, 0);
+      allMs.push(last.wallMs);
+      this.result.textContent = t(`Frame ${k + 1} of ${frames} traced with one worker and with ${size}…`,
+        `Оттрассирован кадр ${k + 1} из ${frames}: одним потоком и ${size} потоками…`);
+    }
+    const one = { timing: timingOf(oneMs) }, all = { timing: timingOf(allMs), frame: last };
     // Shading: the face normal's grey a pixel, on the page, timed apart from the tracing.
     const g = this.canvas.getContext('2d')!;
     const image = g.createImageData(width, height);
