@@ -17,6 +17,7 @@ import { BufferAttribute, BufferGeometry, DoubleSide, Ray as ThreeRay, Vector3 }
 import { MeshBVH, SAH } from 'three-mesh-bvh';
 import type { BenchSuite, BenchTable } from '../harness';
 import { blackhole, timeIt } from '../harness';
+import { median } from '../../../src/core/measure/stats';
 import { torusKnot } from '../../../src/scenes/meshes';
 import { randomSoup } from '../../../src/core/scenes/soup';
 import { primaryRays, randomRays, rayAt, type RaySet } from '../../../src/core/scenes/rays';
@@ -86,6 +87,21 @@ function theirRun(bvh: MeshBVH, rays: RaySet, from: number, to: number, ray: Thr
 function ourRate(bvh: BVH, rays: RaySet): number {
   const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] };
   return rays.count / ourRun(bvh, rays, 0, rays.count, ray).ms / 1000;
+}
+
+/**
+ * Ours and theirs on the same rays, alternating chunk by chunk (so a busy spell of the
+ * machine slows both alike); Mrays/s of each.
+ */
+function raceSets(ours: BVH, theirs: MeshBVH, rays: RaySet, chunk = 10_000): { ours: number; theirs: number } {
+  const ray: Ray = { origin: [0, 0, 0], direction: [0, 0, 1] }, tray = new ThreeRay(new Vector3(), new Vector3());
+  let ourMs = 0, theirMs = 0;
+  for (let from = 0; from < rays.count; from += chunk) {
+    const to = Math.min(rays.count, from + chunk);
+    ourMs += ourRun(ours, rays, from, to, ray).ms;
+    theirMs += theirRun(theirs, rays, from, to, tray).ms;
+  }
+  return { ours: rays.count / ourMs / 1000, theirs: rays.count / theirMs / 1000 };
 }
 
 /** Every k-th ray, so a sample covers the whole image rather than its top rows. */
@@ -379,7 +395,8 @@ export const bvhSuite: BenchSuite = {
       title: `Build time vs SAH cost vs first-hit speed on ${big.name} (binned SAH with 16 bins, and LBVH; ${tradePrimary.count} primary, ${tradeRandom.count} random rays)`,
       columns: ['tree', 'first build ms', 'rebuild ms', 'SAH cost', 'nodes', 'primary Mrays/s', 'random Mrays/s', 'build speed vs theirs (first / rebuild)', 'primary vs theirs', 'random vs theirs'],
       rows: [],
-      notes: ['ours: first build after releasing the scratch memory, then one rebuild; theirs: best of 2. Every ratio is ours against theirs in this run (build: theirs ms / ours ms)'],
+      notes: ['ours: first build after releasing the scratch memory, then one rebuild; theirs: best of 2. Every ratio is ours against theirs in this run (build: theirs ms / ours ms)',
+        'rays: each tree races theirs on the same rays, alternating in chunks of 10k; each ratio is against theirs in the same race, and their row gives the median of their races'],
     };
     {
       let theirsMs = Infinity, theirs: MeshBVH | null = null;
@@ -390,12 +407,12 @@ export const bvhSuite: BenchSuite = {
         theirsMs = Math.min(theirsMs, performance.now() - t0);
       }
       const their = theirs as unknown as MeshBVH;
-      const tray = new ThreeRay(new Vector3(), new Vector3());
-      theirRun(their, strided(tradePrimary, 10_000), 0, 10_000, tray);
-      const rate = (rays: RaySet) => { const r = theirRun(their, rays, 0, rays.count, tray); return rays.count / r.ms / 1000; };
-      const theirPrimary = rate(tradePrimary), theirRandom = rate(tradeRandom);
+      theirRun(their, strided(tradePrimary, 10_000), 0, 10_000, new ThreeRay(new Vector3(), new Vector3()));
       const theirNodes = (their as unknown as { _roots: ArrayBuffer[] })._roots[0].byteLength / 32;
-      trade.rows.push(['three-mesh-bvh SAH, leaves <= 10', theirsMs, theirsMs, theirSahCost(their), theirNodes, theirPrimary, theirRandom, '1.00x', '1.00x', '1.00x']);
+      // Their row's rates: the median of its races with each of ours (each ratio below is against its own race).
+      const theirRow: (string | number)[] = ['three-mesh-bvh SAH, leaves <= 10', theirsMs, theirsMs, theirSahCost(their), theirNodes, 0, 0, '1.00x', '1.00x', '1.00x'];
+      trade.rows.push(theirRow);
+      const theirPrimaries: number[] = [], theirRandoms: number[] = [];
       // The binned builder's knobs, then LBVH (no SAH at all): the fastest build there is, and its price in tree quality.
       const configs: [string, BvhOptions][] = [];
       for (const binAxes of ['all', 'adaptive', 'longest'] as const) {
@@ -412,11 +429,13 @@ export const bvhSuite: BenchSuite = {
         const rebuildMs = performance.now() - t0;
         blackhole.value += first.nodes.nodeCount;
         ourRate(t, strided(tradePrimary, 10_000));
-        const primary = ourRate(t, tradePrimary), random = ourRate(t, tradeRandom);
+        const primary = raceSets(t, their, tradePrimary), random = raceSets(t, their, tradeRandom);
+        theirPrimaries.push(primary.theirs); theirRandoms.push(random.theirs);
         const st = t.stats();
-        trade.rows.push([label, ms, rebuildMs, st.sahCost, st.nodes, primary, random,
-          `${(theirsMs / ms).toFixed(2)}x / ${(theirsMs / rebuildMs).toFixed(2)}x`, `${(primary / theirPrimary).toFixed(2)}x`, `${(random / theirRandom).toFixed(2)}x`]);
+        trade.rows.push([label, ms, rebuildMs, st.sahCost, st.nodes, primary.ours, random.ours,
+          `${(theirsMs / ms).toFixed(2)}x / ${(theirsMs / rebuildMs).toFixed(2)}x`, `${(primary.ours / primary.theirs).toFixed(2)}x`, `${(random.ours / random.theirs).toFixed(2)}x`]);
       }
+      theirRow[5] = median(theirPrimaries); theirRow[6] = median(theirRandoms);
     }
 
     if (buildOnly) return [build, trade];
