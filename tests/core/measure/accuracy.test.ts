@@ -109,7 +109,9 @@ describe('accuracy against the exact reference', () => {
     const s = prepareScene('cracked sphere', cracked, { width: 16, height: 12, edgeCount: 3000 });
     expect(s.closed).toBe(true);
     const measure = (triangleTest: string) => measureConfig(s, { id: triangleTest, label: triangleTest, structure: 'bvh-lazy', options: { triangleTest } },
-      (m, o) => new OnDemandBvh(m, o), { minMs: 0 }).accuracy!;
+      (m, o) => new OnDemandBvh(m, o), { minMs: 0, maxPassMs: Infinity }).accuracy!;
+    // maxPassMs: Infinity: no pass thinned to a time budget, so both tests trace every edge ray (a slow
+    // spell of the machine once thinned one of the two, and their counts differed).
     const watertight = measure('watertight'), fast = measure('fast');
     expect(watertight.holeRays).toBeGreaterThan(1000);
     expect(watertight.holes).toBe(0);

@@ -10,7 +10,8 @@ import { frameMs, frameShape, rebuildMs, recommend } from '../../../src/core/mea
 import { LAB_COLUMNS, labCells, labCsv, labHeader } from '../../../src/core/measure/table';
 
 const scene = prepareScene('sphere', closedSphere(3), { width: 32, height: 24, randomCount: 400, edgeCount: 600 });
-const settings = { minMs: 0, buildRuns: 3 };
+// maxPassMs: Infinity, so no pass is thinned to a time budget: the counts below are the whole sets', whatever the machine's speed.
+const settings = { minMs: 0, buildRuns: 3, maxPassMs: Infinity };
 function row(config: LabConfig): LabRow {
   return measureConfig(scene, { id: configKey(config), label: configLabel(config), structure: config.structure, options: config.options }, labBuild(config.structure), settings);
 }
