@@ -139,13 +139,12 @@ class BvhFpsWidget implements Widget {
       this.result.textContent = t(`Frame ${k + 1} of ${frames} traced with one worker and with ${size}…`,
         `Оттрассирован кадр ${k + 1} из ${frames}: одним потоком и ${size} потоками…`);
     }
-    const one = { timing: timingOf(oneMs) }, all = { timing: timingOf(allMs), frame: last };
     // Shading: the face normal's grey a pixel, on the page, timed apart from the tracing.
     const g = this.canvas.getContext('2d')!;
     const image = g.createImageData(width, height);
-    const shading = timeOnce(() => shadeHits(mesh, all.frame.triangle, image.data));
+    const shading = timeOnce(() => shadeHits(mesh, last.triangle, image.data));
     g.putImageData(image, 0, 0);
-    this.report(one.timing, all.timing, rays, triangles, buildMs, sharedTree, all.frame.hits / rays, shading.ms);
+    this.report(timingOf(oneMs), timingOf(allMs), rays, triangles, buildMs, sharedTree, last.hits / rays, shading.ms);
     this.element.dataset.done = 'true';
   }
 
