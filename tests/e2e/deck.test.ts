@@ -126,6 +126,8 @@ describe('the lesson deck', () => {
     expect(await shown()).toBe('visible');
     await page.keyboard.press('ArrowRight');
     await page.waitForFunction(() => window.location.hash === '#/lessons/ru/08-zorder/3?class=1');
+    // Slide 3 drawn and fitted before the next key (a key while it still loads was lost once on a slow CI machine).
+    await slideReady(page, 3);
     // C toggles class mode off again; the answer is then shown at once.
     await page.keyboard.press('ArrowLeft');
     await slideReady(page, 2);
